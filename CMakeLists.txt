@@ -1,0 +1,34 @@
+cmake_minimum_required(VERSION 3.25)
+project(Sluice VERSION 0.1.0 DESCRIPTION "Smoothed particle hydrodynamics in OpenFOAM-style cases"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(SLUICE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SLUICE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SLUICE_NATIVE "Tune for this CPU (-march=native); for benchmarks only" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(SluiceWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(yaml-cpp REQUIRED)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML IOXMLParser)
+find_package(SUNDIALS REQUIRED)
+
+add_subdirectory(src)
+add_subdirectory(applications)
+
+if(SLUICE_BUILD_BENCH)
+    add_subdirectory(bench)
+endif()
+
+if(SLUICE_BUILD_TESTS)
+    find_package(GTest REQUIRED)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

@@ -1,0 +1,2 @@
+add_subdirectory(utilities/particleGen)
+add_subdirectory(utilities/checkCase)

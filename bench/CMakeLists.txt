@@ -1,0 +1,4 @@
+# Benchmarks: run by hand (see bench/README.md); never part of the test suite.
+add_executable(neighbourSearch neighbourSearch.cpp)
+target_link_libraries(neighbourSearch PRIVATE sluice::particles)
+sluice_set_warnings(neighbourSearch)

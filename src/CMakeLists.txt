@@ -1,0 +1,7 @@
+# One library per folder, each with a sluice:: alias.
+add_subdirectory(core)
+add_subdirectory(kernels)
+add_subdirectory(particles)
+add_subdirectory(models)
+add_subdirectory(io)
+add_subdirectory(generation)

@@ -1,0 +1,44 @@
+#include "Application.hpp"
+
+#include "InputError.hpp"
+
+#include <exception>
+#include <iostream>
+
+namespace sluice::core {
+
+int runApplication(const std::string& name, const std::string& purpose, int argc, char** argv,
+                   const std::function<void(const Arguments&)>& body) {
+    Arguments args;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if ((a == "-case" || a == "--case") && i + 1 < argc) {
+            args.caseDir = argv[++i];
+        } else if (a == "-help" || a == "--help" || a == "-h") {
+            std::cout << "Usage: " << name << " [-case <dir>]\n\n" << purpose << "\n";
+            return 0;
+        } else {
+            std::cerr << "Error: " << name << ": unknown argument '" << a
+                      << "' (usage: " << name << " [-case <dir>])\n";
+            return 1;
+        }
+    }
+    std::cout << name << " (Sluice)  case: "
+              << std::filesystem::weakly_canonical(std::filesystem::absolute(args.caseDir)).string()
+              << "\n";
+    try {
+        if (!std::filesystem::is_directory(args.caseDir)) {
+            throw InputError(args.caseDir.string(), 0, "", "the case directory does not exist");
+        }
+        body(args);
+    } catch (const InputError& e) {
+        std::cerr << "Error: " << e.what() << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        std::cerr << "Error: " << e.what() << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace sluice::core

@@ -1,0 +1,54 @@
+#pragma once
+// Time directories and write times, as OpenFOAM names and finds them.
+//
+// A time directory is named by its time with at most 6 significant digits and no trailing zeros
+// ("0", "0.05", "0.1", "1.25"). Write times are startTime + k * writeInterval, computed from k
+// (never by accumulating the interval), so the 20th write of 0.05 is exactly named "1".
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sluice::core {
+
+/// The directory name of time `t`.
+std::string timeName(double t);
+
+/// A time directory found in a case: its name and the time it stands for.
+struct TimeDirectory {
+    std::string name;
+    double value = 0.0;
+    std::filesystem::path path;
+};
+
+/// Every directory of `caseDir` whose name is a number and which holds `particles.vtp`,
+/// in increasing time. Hidden (temporary) directories are ignored.
+std::vector<TimeDirectory> timeDirectories(const std::filesystem::path& caseDir);
+
+/// The newest time directory, if any.
+std::optional<TimeDirectory> latestTime(const std::filesystem::path& caseDir);
+
+/// When to write: startTime + k * writeInterval for k = 1, 2, ... and always endTime.
+class WriteSchedule {
+public:
+    WriteSchedule(double startTime, double endTime, double writeInterval);
+
+    /// The first write time strictly after `t` (endTime at most).
+    double nextWriteTime(double t) const;
+    /// Whether `t` is a write time, to within a relative 1e-9 of the interval.
+    bool isWriteTime(double t) const;
+    /// All write times after startTime up to endTime.
+    std::vector<double> writeTimes() const;
+
+    double startTime() const { return start_; }
+    double endTime() const { return end_; }
+    double writeInterval() const { return interval_; }
+
+private:
+    double start_;
+    double end_;
+    double interval_;
+};
+
+} // namespace sluice::core

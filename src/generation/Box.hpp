@@ -1,0 +1,35 @@
+#pragma once
+// box: the sites with min <= x < max.
+//
+// Example specification (system/particleDict, a region):
+//   box: {min: [0, 0], max: [0.05715, 0.1143]}
+
+#include "generation/Shape.hpp"
+
+namespace sluice::generation {
+
+class Box : public Shape {
+public:
+    Box(const core::Dictionary& dict, int dimensions, double /*dx*/)
+        : box_(readBox(dict, dimensions)) {
+        dict.warnUnknownKeys({"min", "max"});
+    }
+
+    bool contains(const Eigen::Vector3d& x) const override {
+        for (int k = 0; k < 3; ++k) {
+            if (box_.min()[k] == box_.max()[k]) {
+                continue; // the flat z of a 2D case
+            }
+            if (x[k] < box_.min()[k] || x[k] >= box_.max()[k]) {
+                return false;
+            }
+        }
+        return true;
+    }
+    Eigen::AlignedBox3d bounds() const override { return box_; }
+
+private:
+    Eigen::AlignedBox3d box_;
+};
+
+} // namespace sluice::generation

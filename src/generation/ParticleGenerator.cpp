@@ -1,0 +1,187 @@
+#include "ParticleGenerator.hpp"
+
+#include "generation/Shape.hpp"
+#include "models/eos/TaitEquationOfState.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <unordered_set>
+
+namespace sluice::generation {
+
+namespace {
+
+const std::vector<std::string> regionKeys{"name", "kind", "velocity", "hydrostatic"};
+
+/// The one shape key of a region; unknown keys that could be a misspelt shape are errors.
+std::string shapeKey(const core::Dictionary& region, const std::string& name) {
+    const auto& shapes = shapeRegistry();
+    std::vector<std::string> found;
+    std::vector<std::string> unknown;
+    for (const auto& key : region.keys()) {
+        if (shapes.contains(key)) {
+            found.push_back(key);
+        } else if (std::find(regionKeys.begin(), regionKeys.end(), key) == regionKeys.end()) {
+            unknown.push_back(key);
+        }
+    }
+    if (found.empty()) {
+        if (!unknown.empty()) {
+            region.failWith(unknown.front(), "region '" + name + "': " +
+                                                 shapes.unknownNameMessage(unknown.front()));
+        }
+        throw core::InputError(region.file(), region.line(), region.path(),
+                               "region '" + name + "' has no shape; give one of " +
+                                   core::joinNames(shapes.names()));
+    }
+    if (found.size() > 1) {
+        region.failWith(found[1], "region '" + name + "' has two shapes, '" + found[0] +
+                                      "' and '" + found[1] + "'; give one per region");
+    }
+    std::vector<std::string> known = regionKeys;
+    known.push_back(found.front());
+    region.warnUnknownKeys(known);
+    return found.front();
+}
+
+/// Packs integer lattice coordinates into one key (21 bits each, offset to be non-negative).
+std::int64_t siteKey(long i, long j, long k) {
+    constexpr long offset = 1L << 20;
+    return ((i + offset) << 42) | ((j + offset) << 21) | (k + offset);
+}
+
+struct PendingRegion {
+    RegionSummary summary;
+    std::size_t first = 0;
+    bool hydrostatic = false;
+};
+
+} // namespace
+
+template <int Dim>
+GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
+                                          const io::FluidProperties& fluid,
+                                          const io::SphDict::EquationOfState& eos) {
+    using Vec = typename particles::ParticleSet<Dim>::Vec;
+    particleDict.warnUnknownKeys({"dimensions", "particleSpacing", "regions"});
+    const double dx = particleDict.get<double>("particleSpacing", core::positive<double>());
+    const auto regions = particleDict.dictList("regions");
+    if (regions.empty()) {
+        particleDict.fail("regions", "at least one region");
+    }
+
+    GeneratedParticles<Dim> out;
+    out.particleSpacing = dx;
+    auto& set = out.particles;
+    std::unordered_set<std::int64_t> taken;
+    std::vector<PendingRegion> pending;
+    const double mass = fluid.density * std::pow(dx, Dim);
+
+    for (const auto& region : regions) {
+        const std::string name = region.get<std::string>("name");
+        const std::string kindName = region.getChoiceOr("kind", {"fluid", "wall", "movingWall"}, "fluid");
+        const auto kind = kindName == "fluid"  ? particles::Kind::fluid
+                          : kindName == "wall" ? particles::Kind::wall
+                                               : particles::Kind::movingWall;
+        const Eigen::Vector3d velocity = region.getVectorOr("velocity", Dim, Eigen::Vector3d::Zero());
+        const bool hydrostatic = region.getOr<bool>("hydrostatic", false);
+        if (hydrostatic && kind != particles::Kind::fluid) {
+            region.failWith("hydrostatic", "hydrostatic applies to fluid regions; region '" +
+                                               name + "' is of kind " + kindName);
+        }
+        const std::string shapeName = shapeKey(region, name);
+        const auto shape = shapeRegistry().create(shapeName, region.subDict(shapeName), Dim, dx);
+
+        const Eigen::AlignedBox3d b = shape->bounds();
+        const auto first = [dx](double lo) { return static_cast<long>(std::floor(lo / dx - 0.5)) - 1; };
+        const auto last = [dx](double hi) { return static_cast<long>(std::ceil(hi / dx - 0.5)) + 1; };
+        const long kFirst = Dim == 3 ? first(b.min().z()) : 0;
+        const long kLast = Dim == 3 ? last(b.max().z()) : 0;
+        const long range = (last(b.max().x()) - first(b.min().x())) *
+                           (last(b.max().y()) - first(b.min().y())) * (kLast - kFirst + 1);
+        if (range > 500'000'000L) {
+            region.failWith(shapeName, "region '" + name + "' spans " + std::to_string(range) +
+                                           " lattice sites at particleSpacing " +
+                                           core::formatNumber(dx) + "; check its size and the spacing");
+        }
+
+        PendingRegion p{{name, kind, 0}, set.size(), hydrostatic};
+        for (long k = kFirst; k <= kLast; ++k) {
+            for (long j = first(b.min().y()); j <= last(b.max().y()); ++j) {
+                for (long i = first(b.min().x()); i <= last(b.max().x()); ++i) {
+                    const Eigen::Vector3d site((i + 0.5) * dx, (j + 0.5) * dx,
+                                               Dim == 3 ? (k + 0.5) * dx : 0.0);
+                    if (!shape->contains(site) || !taken.insert(siteKey(i, j, k)).second) {
+                        continue;
+                    }
+                    set.add(site.template head<Dim>(), velocity.template head<Dim>(),
+                            fluid.density, 0.0, mass, kind, static_cast<std::int64_t>(set.size()));
+                }
+            }
+        }
+        p.summary.count = set.size() - p.first;
+        if (p.summary.count == 0) {
+            region.failWith(shapeName, "region '" + name +
+                                           "' fills no particle: its shape holds no lattice site "
+                                           "(spacing " + core::formatNumber(dx) +
+                                           ") that an earlier region has not taken");
+        }
+        pending.push_back(p);
+        out.regions.push_back(p.summary);
+    }
+
+    // Hydrostatic columns: p = rho0 |g| depth, rho from the Tait equation of state.
+    const double g = fluid.gravity.norm();
+    const bool anyHydrostatic = std::any_of(pending.begin(), pending.end(),
+                                            [](const PendingRegion& r) { return r.hydrostatic; });
+    if (anyHydrostatic && g > 0.0) {
+        const Vec up = (-fluid.gravity / g).template head<Dim>();
+        double lowest = std::numeric_limits<double>::max();
+        double highest = std::numeric_limits<double>::lowest();
+        double maxSpeed = 0.0;
+        for (std::size_t i = 0; i < set.size(); ++i) {
+            if (set.kindOf(i) == particles::Kind::fluid) {
+                lowest = std::min(lowest, set.position[i].dot(up));
+                highest = std::max(highest, set.position[i].dot(up));
+                maxSpeed = std::max(maxSpeed, set.velocity[i].norm());
+            }
+        }
+        double c0 = 0.0;
+        if (fluid.soundSpeed) {
+            c0 = *fluid.soundSpeed;
+        } else {
+            out.soundSpeed = io::autoSoundSpeed(fluid, highest - lowest + dx, maxSpeed);
+            c0 = out.soundSpeed->value;
+        }
+        const eos::TaitEquationOfState tait(fluid.density, c0, eos.pressureDegree,
+                                            eos.backgroundPressure);
+        for (const auto& region : pending) {
+            if (!region.hydrostatic) {
+                continue;
+            }
+            const std::size_t end = region.first + region.summary.count;
+            double surface = std::numeric_limits<double>::lowest();
+            for (std::size_t i = region.first; i < end; ++i) {
+                surface = std::max(surface, set.position[i].dot(up));
+            }
+            surface += 0.5 * dx;
+            for (std::size_t i = region.first; i < end; ++i) {
+                const double depth = surface - set.position[i].dot(up);
+                set.pressure[i] = fluid.density * g * depth;
+                set.density[i] = tait.density(set.pressure[i]);
+            }
+        }
+    }
+    return out;
+}
+
+template GeneratedParticles<2> generateParticles<2>(const core::Dictionary&,
+                                                    const io::FluidProperties&,
+                                                    const io::SphDict::EquationOfState&);
+template GeneratedParticles<3> generateParticles<3>(const core::Dictionary&,
+                                                    const io::FluidProperties&,
+                                                    const io::SphDict::EquationOfState&);
+
+} // namespace sluice::generation

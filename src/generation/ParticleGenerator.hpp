@@ -1,0 +1,60 @@
+#pragma once
+// ParticleGenerator: system/particleDict -> particles on one lattice (particleGen's work).
+//
+// Every region fills the sites (i + 1/2) dx of one global lattice that lie inside its shape, in
+// the order the regions are listed; a site already taken by an earlier region is skipped, so
+// regions never overlap. Masses are rho0 dx^d. A fluid region with `hydrostatic: true` starts
+// with the hydrostatic gauge pressure rho0 |g| d, d the depth below that region's own free
+// surface (its highest site plus dx/2), and the Tait density of that pressure (Eq. 3-12).
+//
+// Example specification (system/particleDict):
+//   dimensions: 2
+//   particleSpacing: 0.01
+//   regions:
+//     - name: water
+//       kind: fluid                # fluid | wall | movingWall
+//       box: {min: [0, 0], max: [1, 2]}
+//       hydrostatic: true
+//     - name: tank
+//       kind: wall
+//       boxWalls: {min: [0, 0], max: [4, 3], layers: 3, open: [ymax]}
+
+#include "core/Dictionary.hpp"
+#include "io/FluidProperties.hpp"
+#include "io/SphDict.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sluice::generation {
+
+struct RegionSummary {
+    std::string name;
+    particles::Kind kind = particles::Kind::fluid;
+    std::size_t count = 0;
+};
+
+template <int Dim>
+struct GeneratedParticles {
+    particles::ParticleSet<Dim> particles;
+    std::vector<RegionSummary> regions;
+    double particleSpacing = 0.0;                ///< dx [m]
+    std::optional<io::SoundSpeedChoice> soundSpeed; ///< set when a hydrostatic region needed c0
+};
+
+/// Fills the regions of `particleDict` (whose `dimensions` must be Dim).
+template <int Dim>
+GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
+                                          const io::FluidProperties& fluid,
+                                          const io::SphDict::EquationOfState& eos);
+
+extern template GeneratedParticles<2> generateParticles<2>(const core::Dictionary&,
+                                                           const io::FluidProperties&,
+                                                           const io::SphDict::EquationOfState&);
+extern template GeneratedParticles<3> generateParticles<3>(const core::Dictionary&,
+                                                           const io::FluidProperties&,
+                                                           const io::SphDict::EquationOfState&);
+
+} // namespace sluice::generation

@@ -1,0 +1,34 @@
+#pragma once
+// Shape: a region of space that particleGen fills with lattice sites. Each shape reads its own
+// sub-dictionary of system/particleDict; shapes are chosen by name through shapeRegistry().
+
+#include "core/Dictionary.hpp"
+#include "core/Registry.hpp"
+
+#include <Eigen/Geometry>
+
+namespace sluice::generation {
+
+class Shape {
+public:
+    virtual ~Shape() = default;
+    /// Whether the lattice site x (3 components, z = 0 in 2D) belongs to the shape.
+    virtual bool contains(const Eigen::Vector3d& x) const = 0;
+    /// A box holding every site the shape contains.
+    virtual Eigen::AlignedBox3d bounds() const = 0;
+};
+
+/// Factories take the shape's dictionary, the case's dimensions and the particle spacing [m].
+using ShapeRegistry = core::Registry<Shape, const core::Dictionary&, int, double>;
+
+/// Every shape particleGen knows: box, boxWalls, circle, cylinder, sphere.
+const ShapeRegistry& shapeRegistry();
+
+/// Reads `min` and `max` of a box-like dictionary, checking min < max in every direction.
+Eigen::AlignedBox3d readBox(const core::Dictionary& dict, int dimensions);
+
+/// Refuses a shape used in the wrong dimension, with the shape to use instead.
+void requireDimensions(const core::Dictionary& dict, int dimensions, int needed,
+                       const std::string& shape, const std::string& alternative);
+
+} // namespace sluice::generation

@@ -1,0 +1,277 @@
+#include "ParticleFile.hpp"
+
+#include "core/InputError.hpp"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIntArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cmath>
+#include <fstream>
+#include <unordered_map>
+
+namespace sluice::io {
+
+namespace {
+
+/// Collects VTK's error and warning messages of one object instead of letting them reach stderr.
+class VtkMessages {
+public:
+    explicit VtkMessages(vtkObject* object) {
+        callback_->SetClientData(&text_);
+        callback_->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+            auto* text = static_cast<std::string*>(clientData);
+            if (callData && text->empty()) {
+                *text = static_cast<const char*>(callData);
+            }
+        });
+        object->AddObserver(vtkCommand::ErrorEvent, callback_);
+        object->AddObserver(vtkCommand::WarningEvent, callback_);
+    }
+    const std::string& text() const { return text_; }
+
+private:
+    std::string text_;
+    vtkNew<vtkCallbackCommand> callback_;
+};
+
+std::string firstLine(std::string s) {
+    while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) {
+        s.pop_back();
+    }
+    const auto pos = s.rfind('\n');
+    return pos == std::string::npos ? s : s.substr(pos + 1);
+}
+
+vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, int components, vtkIdType n) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(name);
+    a->SetNumberOfComponents(components);
+    a->SetNumberOfTuples(n);
+    return a;
+}
+
+void addFieldValue(vtkFieldData* fd, const char* name, double value) {
+    auto a = vtkSmartPointer<vtkDoubleArray>::New();
+    a->SetName(name);
+    a->SetNumberOfTuples(1);
+    a->SetValue(0, value);
+    fd->AddArray(a);
+}
+
+} // namespace
+
+template <int Dim>
+void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
+                       double time, double particleSpacing, const std::vector<ExtraArray>& extra) {
+    const auto n = static_cast<vtkIdType>(set.size());
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
+    points->SetNumberOfPoints(n);
+    vtkNew<vtkCellArray> vertices;
+    vertices->AllocateExact(n, n);
+    auto velocity = doubleArray("velocity", 3, n);
+    auto density = doubleArray("density", 1, n);
+    auto pressure = doubleArray("pressure", 1, n);
+    auto mass = doubleArray("mass", 1, n);
+    vtkNew<vtkIntArray> kind;
+    kind->SetName("kind");
+    kind->SetNumberOfTuples(n);
+    vtkNew<vtkTypeInt64Array> id;
+    id->SetName("id");
+    id->SetNumberOfTuples(n);
+
+    for (vtkIdType i = 0; i < n; ++i) {
+        const auto& x = set.position[i];
+        const auto& v = set.velocity[i];
+        points->SetPoint(i, x[0], x[1], Dim == 3 ? x[Dim - 1] : 0.0);
+        velocity->SetTuple3(i, v[0], v[1], Dim == 3 ? v[Dim - 1] : 0.0);
+        density->SetValue(i, set.density[i]);
+        pressure->SetValue(i, set.pressure[i]);
+        mass->SetValue(i, set.mass[i]);
+        kind->SetValue(i, set.kind[i]);
+        id->SetValue(i, set.id[i]);
+        vertices->InsertNextCell(1, &i);
+    }
+
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    poly->SetVerts(vertices);
+    vtkPointData* pd = poly->GetPointData();
+    pd->AddArray(velocity);
+    pd->AddArray(density);
+    pd->AddArray(pressure);
+    pd->AddArray(mass);
+    pd->AddArray(kind);
+    pd->AddArray(id);
+    for (const auto& e : extra) {
+        auto a = doubleArray(e.name.c_str(), e.components, n);
+        for (vtkIdType i = 0; i < n * e.components; ++i) {
+            a->SetValue(i, e.values[static_cast<std::size_t>(i)]);
+        }
+        pd->AddArray(a);
+    }
+    addFieldValue(poly->GetFieldData(), "TimeValue", time);
+    addFieldValue(poly->GetFieldData(), "particleSpacing", particleSpacing);
+
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    VtkMessages messages(writer);
+    writer->SetFileName(file.c_str());
+    writer->SetInputData(poly);
+    writer->SetDataModeToAppended();
+    writer->EncodeAppendedDataOff();
+    writer->SetCompressorTypeToZLib();
+    writer->SetHeaderTypeToUInt64();
+    if (writer->Write() != 1 || !messages.text().empty()) {
+        throw std::runtime_error("cannot write " + file.string() + ": " + firstLine(messages.text()));
+    }
+}
+
+template <int Dim>
+ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
+    const std::string name = file.string();
+    const auto fail = [&name](const std::string& what) -> core::InputError {
+        return core::InputError(name, 0, "", what);
+    };
+    {
+        std::ifstream probe(file);
+        if (!probe) {
+            throw fail(std::filesystem::exists(file) ? "the particle file cannot be read"
+                                                     : "the particle file does not exist");
+        }
+        std::string head(64, '\0');
+        probe.read(head.data(), static_cast<std::streamsize>(head.size()));
+        head.resize(static_cast<std::size_t>(probe.gcount()));
+        if (head.find("<?xml") == std::string::npos && head.find("<VTKFile") == std::string::npos) {
+            throw fail("expected a VTK XML PolyData file (<VTKFile type=\"PolyData\">), found "
+                       "something else");
+        }
+    }
+
+    vtkNew<vtkXMLPolyDataReader> reader;
+    VtkMessages messages(reader);
+    reader->SetFileName(file.c_str());
+    reader->Update();
+    vtkPolyData* poly = reader->GetOutput();
+    if (!messages.text().empty() || poly == nullptr) {
+        throw fail("VTK cannot read it as XML PolyData: " + firstLine(messages.text()));
+    }
+    const vtkIdType n = poly->GetNumberOfPoints();
+    if (n == 0) {
+        throw fail("expected particles, found no points");
+    }
+
+    vtkPointData* pd = poly->GetPointData();
+    const auto array = [&](const char* arrayName, int components) -> vtkDataArray* {
+        vtkDataArray* a = pd->GetArray(arrayName);
+        if (a == nullptr) {
+            throw fail("the point-data array '" + std::string(arrayName) +
+                       "' is missing (the case format requires velocity, density, pressure, "
+                       "mass, kind and id)");
+        }
+        if (a->GetNumberOfComponents() != components) {
+            throw fail("array '" + std::string(arrayName) + "': expected " +
+                       std::to_string(components) + " component(s), found " +
+                       std::to_string(a->GetNumberOfComponents()));
+        }
+        return a;
+    };
+    vtkDataArray* velocity = array("velocity", 3);
+    vtkDataArray* density = array("density", 1);
+    vtkDataArray* pressure = array("pressure", 1);
+    vtkDataArray* mass = array("mass", 1);
+    vtkDataArray* kind = array("kind", 1);
+    vtkDataArray* id = array("id", 1);
+
+    ParticleFile<Dim> out;
+    auto& set = out.particles;
+    set.resize(static_cast<std::size_t>(n));
+    const auto bad = [&](vtkIdType i, const std::string& what) -> core::InputError {
+        return fail("particle " + std::to_string(i) + " (id " +
+                    std::to_string(static_cast<long long>(id->GetComponent(i, 0))) + "): " + what);
+    };
+    std::unordered_map<std::int64_t, vtkIdType> seen;
+    seen.reserve(static_cast<std::size_t>(n));
+    for (vtkIdType i = 0; i < n; ++i) {
+        double x[3];
+        poly->GetPoint(i, x);
+        double v[3];
+        velocity->GetTuple(i, v);
+        for (int k = 0; k < 3; ++k) {
+            if (!std::isfinite(x[k])) {
+                throw bad(i, "its position is not finite");
+            }
+            if (!std::isfinite(v[k])) {
+                throw bad(i, "its velocity is not finite");
+            }
+        }
+        if (Dim == 2 && (x[2] != 0.0 || v[2] != 0.0)) {
+            throw bad(i, "a 2D case needs z = 0 in position and velocity, found z = " +
+                             std::to_string(x[2]));
+        }
+        const double rho = density->GetComponent(i, 0);
+        const double p = pressure->GetComponent(i, 0);
+        const double m = mass->GetComponent(i, 0);
+        const double k = kind->GetComponent(i, 0);
+        const double ident = id->GetComponent(i, 0);
+        if (!std::isfinite(p)) {
+            throw bad(i, "its pressure is not finite");
+        }
+        if (!(rho > 0.0) || !std::isfinite(rho)) {
+            throw bad(i, "expected a positive density, found " + std::to_string(rho));
+        }
+        if (!(m > 0.0) || !std::isfinite(m)) {
+            throw bad(i, "expected a positive mass, found " + std::to_string(m));
+        }
+        if (k != 0.0 && k != 1.0 && k != 2.0) {
+            throw bad(i, "expected kind 0 (fluid), 1 (wall) or 2 (moving wall), found " +
+                             std::to_string(k));
+        }
+        const auto ident64 = static_cast<std::int64_t>(ident);
+        if (static_cast<double>(ident64) != ident) {
+            throw bad(i, "its id is not an integer");
+        }
+        const auto [it, inserted] = seen.emplace(ident64, i);
+        if (!inserted) {
+            throw bad(i, "its id is also the id of particle " + std::to_string(it->second) +
+                             "; ids must be unique");
+        }
+        for (int c = 0; c < Dim; ++c) {
+            set.position[i][c] = x[c];
+            set.velocity[i][c] = v[c];
+        }
+        set.density[i] = rho;
+        set.pressure[i] = p;
+        set.mass[i] = m;
+        set.kind[i] = static_cast<std::int32_t>(k);
+        set.id[i] = ident64;
+    }
+
+    vtkFieldData* fd = poly->GetFieldData();
+    if (vtkDataArray* t = fd ? fd->GetArray("TimeValue") : nullptr; t && t->GetNumberOfTuples() > 0) {
+        out.time = t->GetComponent(0, 0);
+    }
+    if (vtkDataArray* s = fd ? fd->GetArray("particleSpacing") : nullptr;
+        s && s->GetNumberOfTuples() > 0) {
+        out.particleSpacing = s->GetComponent(0, 0);
+    }
+    return out;
+}
+
+template void writeParticleFile<2>(const std::filesystem::path&, const particles::ParticleSet<2>&,
+                                   double, double, const std::vector<ExtraArray>&);
+template void writeParticleFile<3>(const std::filesystem::path&, const particles::ParticleSet<3>&,
+                                   double, double, const std::vector<ExtraArray>&);
+template ParticleFile<2> readParticleFile<2>(const std::filesystem::path&);
+template ParticleFile<3> readParticleFile<3>(const std::filesystem::path&);
+
+} // namespace sluice::io

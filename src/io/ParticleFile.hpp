@@ -1,0 +1,50 @@
+#pragma once
+// particles.vtp: VTK XML PolyData with one vertex cell per particle, written and read with VTK's
+// own XML writer and reader (binary appended, zlib-compressed). Arrays, by the case format:
+//   velocity (3, Float64)  density, pressure, mass (1, Float64)  kind (1, Int32)  id (1, Int64)
+// Field data: TimeValue, particleSpacing. Points are 3D, with z = 0 in 2D cases.
+
+#include "particles/ParticleSet.hpp"
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sluice::io {
+
+/// An extra per-particle array a solver may write (acceleration, neighbour count, ...).
+struct ExtraArray {
+    std::string name;
+    int components = 1;
+    std::vector<double> values; ///< size() * components, particle-major
+};
+
+template <int Dim>
+struct ParticleFile {
+    particles::ParticleSet<Dim> particles;
+    double time = 0.0;
+    std::optional<double> particleSpacing; ///< [m], when the file records it
+};
+
+/// Writes `file` (the caller makes it appear atomically; see TimeDirectories).
+template <int Dim>
+void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
+                       double time, double particleSpacing, const std::vector<ExtraArray>& extra = {});
+
+/// Reads and checks `file`: every contract array with its component count, finite values,
+/// positive mass and density, kind in {0, 1, 2}, unique ids, and z = 0 in 2D. Problems are
+/// core::InputError naming the file, the array and the first bad particle.
+template <int Dim>
+ParticleFile<Dim> readParticleFile(const std::filesystem::path& file);
+
+extern template void writeParticleFile<2>(const std::filesystem::path&,
+                                          const particles::ParticleSet<2>&, double, double,
+                                          const std::vector<ExtraArray>&);
+extern template void writeParticleFile<3>(const std::filesystem::path&,
+                                          const particles::ParticleSet<3>&, double, double,
+                                          const std::vector<ExtraArray>&);
+extern template ParticleFile<2> readParticleFile<2>(const std::filesystem::path&);
+extern template ParticleFile<3> readParticleFile<3>(const std::filesystem::path&);
+
+} // namespace sluice::io

@@ -1,0 +1,160 @@
+#include "SphDict.hpp"
+
+#include "core/Log.hpp"
+#include "kernels/Kernels.hpp"
+
+namespace sluice::io {
+
+using core::Dictionary;
+
+int readDimensions(const Dictionary& dict) {
+    return dict.get<int>("dimensions", core::oneOf<int>({2, 3}));
+}
+
+namespace {
+
+DomainSettings readDomain(const Dictionary& d, int dim) {
+    d.warnUnknownKeys({"min", "max", "periodic"});
+    DomainSettings domain;
+    domain.min = d.getVector("min", dim);
+    domain.max = d.getVector("max", dim);
+    for (int k = 0; k < dim; ++k) {
+        if (!(domain.min[k] < domain.max[k])) {
+            d.failWith("max", "domain.min must be below domain.max in every direction; found min " +
+                                  d.found("min") + " and max " + d.found("max"));
+        }
+    }
+    const std::vector<std::string> axes =
+        dim == 2 ? std::vector<std::string>{"x", "y"} : std::vector<std::string>{"x", "y", "z"};
+    for (const auto& axis : d.getStringListOr("periodic", {})) {
+        bool found = false;
+        for (int k = 0; k < dim; ++k) {
+            if (axis == axes[k]) {
+                domain.periodic[k] = true;
+                found = true;
+            }
+        }
+        if (!found) {
+            d.failWith("periodic", "expected a list of axes among " + core::joinNames(axes) +
+                                       ", found '" + axis + "'");
+        }
+    }
+    return domain;
+}
+
+} // namespace
+
+SphDict readSphDict(const std::filesystem::path& file) {
+    const auto dict = Dictionary::fromFile(file);
+    dict.warnUnknownKeys({"solver", "dimensions", "particleSpacing", "domain", "kernel",
+                          "equationOfState", "tensileCorrection", "viscosity", "pressureSolver",
+                          "boundary", "time", "integrator", "functions"});
+    SphDict s;
+    s.file = file.string();
+    s.solver = dict.getChoiceOr("solver", {"wcsph", "iisph"}, s.solver);
+    s.dimensions = readDimensions(dict);
+    if (dict.has("particleSpacing")) {
+        s.particleSpacing = dict.get<double>("particleSpacing", core::positive<double>());
+    }
+    if (dict.has("domain")) {
+        s.domain = readDomain(dict.subDict("domain"), s.dimensions);
+    }
+
+    const auto kernel = dict.subDictOrEmpty("kernel");
+    kernel.warnUnknownKeys({"type", "smoothingLengthRatio"});
+    s.kernel.type = kernel.getChoiceOr("type", kernels::kernelNames(), s.kernel.type);
+    s.kernel.smoothingLengthRatio = kernel.getOr<double>(
+        "smoothingLengthRatio", s.kernel.smoothingLengthRatio, core::positive<double>());
+    if (s.kernel.smoothingLengthRatio < 1.0 || s.kernel.smoothingLengthRatio > 2.5) {
+        core::warning(s.file + ":" + std::to_string(kernel.line("smoothingLengthRatio")) +
+                      ": kernel.smoothingLengthRatio = " +
+                      core::formatNumber(s.kernel.smoothingLengthRatio) +
+                      " is outside the usual 1 to 2.5");
+    }
+
+    const auto eos = dict.subDictOrEmpty("equationOfState");
+    eos.warnUnknownKeys({"pressureDegree", "backgroundPressure"});
+    s.equationOfState.pressureDegree = eos.getOr<double>(
+        "pressureDegree", s.equationOfState.pressureDegree, core::positive<double>());
+    s.equationOfState.backgroundPressure =
+        eos.getOr<double>("backgroundPressure", s.equationOfState.backgroundPressure);
+
+    const auto tensile = dict.subDictOrEmpty("tensileCorrection");
+    tensile.warnUnknownKeys(
+        {"stabilityDegree", "stabilityPositiveFactor", "stabilityNegativeFactor"});
+    auto& tc = s.tensileCorrection;
+    tc.stabilityDegree =
+        tensile.getOr<double>("stabilityDegree", tc.stabilityDegree, core::positive<double>());
+    tc.stabilityPositiveFactor = tensile.getOr<double>(
+        "stabilityPositiveFactor", tc.stabilityPositiveFactor, core::nonNegative<double>());
+    tc.stabilityNegativeFactor = tensile.getOr<double>(
+        "stabilityNegativeFactor", tc.stabilityNegativeFactor, core::nonNegative<double>());
+
+    const auto visc = dict.subDictOrEmpty("viscosity");
+    visc.warnUnknownKeys({"model", "minimumDistanceFactor", "clearyFactor", "solution", "implicit"});
+    auto& v = s.viscosity;
+    v.model = visc.getChoiceOr("model", {"morris", "cleary", "none"}, v.model);
+    v.minimumDistanceFactor = visc.getOr<double>("minimumDistanceFactor", v.minimumDistanceFactor,
+                                                 core::inOpenRange(0.0, 1.0));
+    v.clearyFactor = visc.getOr<double>("clearyFactor", v.clearyFactor, core::positive<double>());
+    v.solution = visc.getChoiceOr("solution", {"explicit", "implicit"}, v.solution);
+    const auto implicit = visc.subDictOrEmpty("implicit");
+    implicit.warnUnknownKeys({"tolerance", "maxIterations"});
+    v.implicitTolerance =
+        implicit.getOr<double>("tolerance", v.implicitTolerance, core::positive<double>());
+    v.implicitMaxIterations =
+        implicit.getOr<int>("maxIterations", v.implicitMaxIterations, core::positive<int>());
+
+    const auto ps = dict.subDictOrEmpty("pressureSolver");
+    ps.warnUnknownKeys({"relaxation", "maxDensityError", "minIterations", "maxIterations"});
+    auto& p = s.pressureSolver;
+    p.relaxation = ps.getOr<double>("relaxation", p.relaxation, core::inHalfOpenRange(0.0, 1.0));
+    p.maxDensityError =
+        ps.getOr<double>("maxDensityError", p.maxDensityError, core::positive<double>());
+    p.minIterations = ps.getOr<int>("minIterations", p.minIterations, core::nonNegative<int>());
+    p.maxIterations = ps.getOr<int>("maxIterations", p.maxIterations, core::positive<int>());
+    if (p.minIterations > p.maxIterations) {
+        ps.failWith("minIterations", "minIterations (" + std::to_string(p.minIterations) +
+                                         ") must not exceed maxIterations (" +
+                                         std::to_string(p.maxIterations) + ")");
+    }
+
+    if (dict.has("boundary")) {
+        const auto boundary = dict.subDict("boundary");
+        if (boundary.has("type")) {
+            s.boundaryType = boundary.get<std::string>("type");
+            s.boundaryLine = boundary.line("type");
+        }
+    }
+
+    const auto time = dict.subDict("time");
+    time.warnUnknownKeys(
+        {"startFrom", "endTime", "writeInterval", "courantNumber", "maxDeltaT", "fixedDeltaT"});
+    auto& t = s.time;
+    t.startFrom = time.getChoiceOr("startFrom", {"startTime", "latestTime"}, t.startFrom);
+    t.endTime = time.get<double>("endTime", core::positive<double>());
+    t.writeInterval = time.getOr<double>("writeInterval", t.writeInterval, core::positive<double>());
+    t.courantNumber =
+        time.getOr<double>("courantNumber", t.courantNumber, core::inHalfOpenRange(0.0, 1.0));
+    t.maxDeltaT = time.getOr<double>("maxDeltaT", t.maxDeltaT, core::positive<double>());
+    if (time.has("fixedDeltaT") && time.get<std::string>("fixedDeltaT") != "none") {
+        t.fixedDeltaT = time.get<double>(
+            "fixedDeltaT", {[](const double& x) { return x > 0.0; }, "a positive number or none"});
+    }
+
+    const auto integ = dict.subDictOrEmpty("integrator");
+    integ.warnUnknownKeys({"type", "arkode"});
+    auto& in = s.integrator;
+    in.type = integ.getChoiceOr("type", {"leapfrog", "symplecticEuler", "arkode"}, in.type);
+    const auto ark = integ.subDictOrEmpty("arkode");
+    ark.warnUnknownKeys({"method", "adaptive", "relativeTolerance", "absoluteTolerance"});
+    in.arkodeMethod = ark.getOr<std::string>("method", in.arkodeMethod);
+    in.arkodeAdaptive = ark.getOr<bool>("adaptive", in.arkodeAdaptive);
+    in.relativeTolerance =
+        ark.getOr<double>("relativeTolerance", in.relativeTolerance, core::positive<double>());
+    in.absoluteTolerance =
+        ark.getOr<double>("absoluteTolerance", in.absoluteTolerance, core::positive<double>());
+    return s;
+}
+
+} // namespace sluice::io

@@ -1,0 +1,89 @@
+#pragma once
+// system/sphDict: method, models and time control, read and checked in one place so that every
+// application gives the same message for the same mistake. Keys and defaults are those of the
+// case format (../shared/docs/case-format.md, copied with comments to etc/caseDicts/sphDict).
+
+#include "core/Dictionary.hpp"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+
+namespace sluice::io {
+
+struct DomainSettings {
+    Eigen::Vector3d min = Eigen::Vector3d::Zero();
+    Eigen::Vector3d max = Eigen::Vector3d::Zero();
+    std::array<bool, 3> periodic{};
+};
+
+struct SphDict {
+    std::string file;
+    std::string solver = "wcsph";               ///< wcsph | iisph
+    int dimensions = 2;
+    std::optional<double> particleSpacing;      ///< [m]; else from 0/particles.vtp
+    std::optional<DomainSettings> domain;
+
+    struct Kernel {
+        std::string type = "wendlandC2";
+        double smoothingLengthRatio = 1.3;      ///< h / dx
+    } kernel;
+
+    struct EquationOfState {
+        double pressureDegree = 7.0;            ///< gamma
+        double backgroundPressure = 0.0;        ///< p_bg [Pa]
+    } equationOfState;
+
+    struct TensileCorrection {
+        double stabilityDegree = 4.0;           ///< n
+        double stabilityPositiveFactor = 0.0;   ///< K_pos
+        double stabilityNegativeFactor = 0.0;   ///< K_neg
+    } tensileCorrection;
+
+    struct Viscosity {
+        std::string model = "morris";           ///< morris | cleary | none
+        double minimumDistanceFactor = 0.01;    ///< eta^2 = factor dx^2 (Eq. 3-21)
+        double clearyFactor = 4.963;            ///< xi (Eq. 3-20)
+        std::string solution = "explicit";      ///< explicit | implicit
+        double implicitTolerance = 1.0e-6;
+        int implicitMaxIterations = 200;
+    } viscosity;
+
+    struct PressureSolver {
+        double relaxation = 0.5;
+        double maxDensityError = 0.001;
+        int minIterations = 2;
+        int maxIterations = 100;
+    } pressureSolver;
+
+    std::optional<std::string> boundaryType;    ///< empty: the solver's default
+    int boundaryLine = 0;
+
+    struct Time {
+        std::string startFrom = "startTime";    ///< startTime | latestTime
+        double endTime = 1.0;                   ///< [s]
+        double writeInterval = 0.05;            ///< [s]
+        double courantNumber = 0.25;
+        double maxDeltaT = 1.0e-3;              ///< [s]
+        std::optional<double> fixedDeltaT;      ///< [s]
+    } time;
+
+    struct Integrator {
+        std::string type = "leapfrog";          ///< leapfrog | symplecticEuler | arkode
+        std::string arkodeMethod = "ARKODE_HEUN_EULER_2_1_2";
+        bool arkodeAdaptive = false;
+        double relativeTolerance = 1.0e-4;
+        double absoluteTolerance = 1.0e-8;
+    } integrator;
+};
+
+/// Reads and checks system/sphDict; problems are core::InputError, unknown keys warnings.
+SphDict readSphDict(const std::filesystem::path& file);
+
+/// Reads only `dimensions` (2 or 3) of a dictionary file.
+int readDimensions(const core::Dictionary& dict);
+
+} // namespace sluice::io

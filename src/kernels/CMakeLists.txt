@@ -1,0 +1,5 @@
+# Header-only: kernels are value types inlined into the pair loops.
+add_library(sluice_kernels INTERFACE)
+add_library(sluice::kernels ALIAS sluice_kernels)
+target_include_directories(sluice_kernels INTERFACE ${PROJECT_SOURCE_DIR}/src)
+target_compile_features(sluice_kernels INTERFACE cxx_std_20)

@@ -1,0 +1,92 @@
+#pragma once
+// Quintic B-spline kernel (Morris 1996; Morris, Fox & Zhu 1997), support 3h. Formulation §4.3.
+//
+//   W(q) = alpha_d * { (3-q)^5 - 6(2-q)^5 + 15(1-q)^5   0 <= q < 1
+//                    { (3-q)^5 - 6(2-q)^5               1 <= q < 2
+//                    { (3-q)^5                          2 <= q < 3
+//                    { 0                                q >= 3,     q = r / h
+//   alpha_2 = 7 / (478 pi h^2),  alpha_3 = 1 / (120 pi h^3)                     [m^-d]
+//   (3 / (359 pi h^3), quoted in some texts, does not normalise: formulation §4.3.)
+//
+// Example specification (system/sphDict):
+//   kernel:
+//     type: quinticSpline
+//     smoothingLengthRatio: 1.0   # h / dx; the support is 3h
+//
+// Reference: J.P. Morris, P.J. Fox, Y. Zhu (1997), Modeling low Reynolds number incompressible
+// flows using SPH, J. Comput. Phys. 136:214-226.
+
+#include <cmath>
+#include <numbers>
+
+namespace sluice::kernels {
+
+template <int Dim>
+class QuinticSpline {
+    static_assert(Dim == 2 || Dim == 3, "kernels are defined in 2D and 3D");
+
+public:
+    static constexpr const char* name = "quinticSpline";
+    static constexpr double supportFactor = 3.0; ///< support radius / h
+
+    explicit QuinticSpline(double h)
+        : h_(h)
+        , invH_(1.0 / h)
+        , alpha_(Dim == 2 ? 7.0 / (478.0 * std::numbers::pi * h * h)
+                          : 1.0 / (120.0 * std::numbers::pi * h * h * h)) {}
+
+    double h() const { return h_; }                               ///< smoothing length [m]
+    double supportRadius() const { return supportFactor * h_; }   ///< [m]
+
+    /// W(r) [m^-d]
+    double W(double r) const {
+        const double q = r * invH_;
+        if (q >= 3.0) {
+            return 0.0;
+        }
+        double w = pow5(3.0 - q);
+        if (q < 2.0) {
+            w -= 6.0 * pow5(2.0 - q);
+        }
+        if (q < 1.0) {
+            w += 15.0 * pow5(1.0 - q);
+        }
+        return alpha_ * w;
+    }
+
+    /// dW/dr [m^-(d+1)]
+    double dWdr(double r) const { return F(r) * r; }
+
+    /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
+    double F(double r) const {
+        const double q = r * invH_;
+        if (q >= 3.0) {
+            return 0.0;
+        }
+        const double c = alpha_ * invH_ * invH_;
+        if (q == 0.0) {
+            return -120.0 * c; // the limit of dW/dq / q: d^2W/dq^2 at q = 0
+        }
+        double dWdq = pow4(3.0 - q);
+        if (q < 2.0) {
+            dWdq -= 6.0 * pow4(2.0 - q);
+        }
+        if (q < 1.0) {
+            dWdq += 15.0 * pow4(1.0 - q);
+        }
+        return -5.0 * c * dWdq / q;
+    }
+
+private:
+    static double pow4(double x) {
+        const double x2 = x * x;
+        return x2 * x2;
+    }
+    static double pow5(double x) { return pow4(x) * x; }
+
+    double h_;
+    double invH_;
+    double alpha_;
+};
+
+} // namespace sluice::kernels

@@ -1,0 +1,140 @@
+#pragma once
+// NeighbourSearch: cell-linked list and compressed neighbour lists, OpenMP-parallel, with optional
+// periodic directions.
+//
+// build() bins the particles into cubic cells of at least the search radius (a counting sort,
+// so cellOrder() is the permutation that puts particles in cell order); findNeighbours() then
+// stores, for every particle i, the indices j != i with |r_i - r_j| < radius (minimum image
+// across periodic directions) in one flat array. Buffers only grow: a step with as many particles
+// and pairs as the last allocates nothing.
+//
+// Periodic directions need a period of at least 3 search radii (so that a particle meets at most
+// one image of another, and the 3^d cell stencil holds distinct cells).
+
+#include <Eigen/Core>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <span>
+#include <vector>
+
+namespace sluice::particles {
+
+/// The box a case lives in, and which of its directions wrap around.
+template <int Dim>
+struct PeriodicDomain {
+    Eigen::Matrix<double, Dim, 1> min;
+    Eigen::Matrix<double, Dim, 1> max;
+    std::array<bool, Dim> periodic{};
+};
+
+template <int Dim>
+class NeighbourSearch {
+public:
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    using Index = std::uint32_t;
+
+    /// @param radius  search radius [m]: the kernel's support radius
+    /// @param domain  required when any direction is periodic
+    explicit NeighbourSearch(double radius, std::optional<PeriodicDomain<Dim>> domain = {});
+
+    /// Bins `positions` into cells.
+    void build(const std::vector<Vec>& positions);
+    /// build(), then the neighbour lists of every particle.
+    void findNeighbours(const std::vector<Vec>& positions);
+
+    /// Neighbours j of particle i (j != i, distance < radius), after findNeighbours().
+    std::span<const Index> neighbours(std::size_t i) const {
+        return {neighbourIndex_.data() + offsets_[i], neighbourIndex_.data() + offsets_[i + 1]};
+    }
+    /// Total number of (i, j) entries: each pair counts twice.
+    std::size_t entryCount() const { return offsets_.empty() ? 0 : offsets_.back(); }
+
+    /// r_i - r_j, across periodic boundaries by the minimum image.
+    Vec separation(const Vec& ri, const Vec& rj) const {
+        Vec d = ri - rj;
+        for (int k = 0; k < Dim; ++k) {
+            if (periodic_[k]) {
+                d[k] -= period_[k] * std::nearbyint(d[k] * invPeriod_[k]);
+            }
+        }
+        return d;
+    }
+
+    /// Calls f(j) for every particle j within the radius of `point` (any point, after build()).
+    template <class F>
+    void forEachNeighbourOf(const Vec& point, const std::vector<Vec>& positions, F&& f) const;
+
+    /// The permutation that sorts particles by cell (new i = old cellOrder()[i]), after build().
+    const std::vector<std::size_t>& cellOrder() const { return sortedIndex_; }
+
+    double radius() const { return radius_; }
+    std::size_t cellCount() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
+    /// Bytes held by the search structures (capacity, not size).
+    std::size_t memoryBytes() const;
+
+private:
+    std::array<long, Dim> cellCoordinates(const Vec& x) const;
+    long linearCell(const std::array<long, Dim>& c) const;
+
+    double radius_;
+    double radius2_;
+    std::array<bool, Dim> periodic_{};
+    Vec period_ = Vec::Zero();
+    Vec invPeriod_ = Vec::Zero();
+    Vec origin_ = Vec::Zero();
+    Vec cellSize_ = Vec::Zero();
+    Vec invCellSize_ = Vec::Zero();
+    std::array<long, Dim> cells_{};
+
+    std::vector<long> cellOfParticle_;
+    std::vector<std::size_t> cellStart_;   ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
+    std::vector<std::size_t> sortedIndex_;
+    std::vector<std::size_t> offsets_;     ///< neighbours of i: neighbourIndex_[offsets_[i] ..]
+    std::vector<Index> neighbourIndex_;
+    std::vector<std::vector<Index>> threadBuffers_;
+    std::vector<std::size_t> threadFirst_;
+};
+
+template <int Dim>
+template <class F>
+void NeighbourSearch<Dim>::forEachNeighbourOf(const Vec& point, const std::vector<Vec>& positions,
+                                              F&& f) const {
+    const auto centre = cellCoordinates(point);
+    std::array<long, Dim> c{};
+    const auto visitCell = [&](const std::array<long, Dim>& cell) {
+        const long lin = linearCell(cell);
+        if (lin < 0) {
+            return;
+        }
+        for (std::size_t s = cellStart_[lin]; s < cellStart_[lin + 1]; ++s) {
+            const std::size_t j = sortedIndex_[s];
+            if (separation(point, positions[j]).squaredNorm() < radius2_) {
+                f(j);
+            }
+        }
+    };
+    if constexpr (Dim == 2) {
+        for (long dy = -1; dy <= 1; ++dy) {
+            for (long dx = -1; dx <= 1; ++dx) {
+                c = {centre[0] + dx, centre[1] + dy};
+                visitCell(c);
+            }
+        }
+    } else {
+        for (long dz = -1; dz <= 1; ++dz) {
+            for (long dy = -1; dy <= 1; ++dy) {
+                for (long dx = -1; dx <= 1; ++dx) {
+                    c = {centre[0] + dx, centre[1] + dy, centre[2] + dz};
+                    visitCell(c);
+                }
+            }
+        }
+    }
+}
+
+extern template class NeighbourSearch<2>;
+extern template class NeighbourSearch<3>;
+
+} // namespace sluice::particles

@@ -1,0 +1,1 @@
+sluice_unit_test(generation test_placeholder.cpp)

@@ -1,0 +1,1 @@
+sluice_unit_test(kernels test_placeholder.cpp)
