@@ -1,1 +1,1 @@
-sluice_unit_test(core test_placeholder.cpp)
+sluice_unit_test(core test_Dictionary.cpp test_Registry.cpp test_Time.cpp)

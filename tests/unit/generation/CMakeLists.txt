@@ -1,1 +1,1 @@
-sluice_unit_test(generation test_placeholder.cpp)
+sluice_unit_test(generation test_generation.cpp)

@@ -1,1 +1,1 @@
-sluice_unit_test(io test_placeholder.cpp)
+sluice_unit_test(io test_io.cpp)

@@ -1,1 +1,1 @@
-sluice_unit_test(kernels test_placeholder.cpp)
+sluice_unit_test(kernels test_Kernels.cpp)

@@ -1,1 +1,1 @@
-sluice_unit_test(particles test_placeholder.cpp)
+sluice_unit_test(particles test_NeighbourSearch.cpp)

@@ -1,0 +1,215 @@
+// The cell-list search must find exactly the pairs a brute-force search finds: random clouds in
+// 2D and 3D, with and without periodic directions, and lattices whose particles sit exactly on
+// cell faces.
+
+#include "particles/NeighbourSearch.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+using namespace sluice::particles;
+
+namespace {
+
+template <int Dim>
+using Vec = Eigen::Matrix<double, Dim, 1>;
+
+/// Brute force: every pair, every periodic image, no shared code with the cell list.
+template <int Dim>
+double bruteDistance(const Vec<Dim>& a, const Vec<Dim>& b, const std::optional<PeriodicDomain<Dim>>& d) {
+    double best = 1e300;
+    const int images = 3; // two particles a period outside on either side: 3 periods apart
+    std::array<int, Dim> shift{};
+    const auto visit = [&](auto&& self, int axis) -> void {
+        if (axis == Dim) {
+            Vec<Dim> s = b;
+            for (int k = 0; k < Dim; ++k) {
+                if (shift[k] != 0) {
+                    s[k] += shift[k] * (d->max[k] - d->min[k]);
+                }
+            }
+            best = std::min(best, (a - s).norm());
+            return;
+        }
+        const bool wraps = d && d->periodic[axis];
+        for (int m = wraps ? -images : 0; m <= (wraps ? images : 0); ++m) {
+            shift[axis] = m;
+            self(self, axis + 1);
+        }
+    };
+    visit(visit, 0);
+    return best;
+}
+
+template <int Dim>
+void compareWithBruteForce(const std::vector<Vec<Dim>>& x, double radius,
+                           const std::optional<PeriodicDomain<Dim>>& domain) {
+    NeighbourSearch<Dim> search(radius, domain);
+    search.findNeighbours(x);
+    const double band = 1e-12 * radius; // pairs this close to the radius may go either way
+    std::size_t pairs = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto list = search.neighbours(i);
+        const std::set<std::uint32_t> found(list.begin(), list.end());
+        ASSERT_EQ(found.size(), list.size()) << "duplicate neighbour of " << i;
+        EXPECT_EQ(found.count(static_cast<std::uint32_t>(i)), 0u) << "a particle is its own neighbour";
+        for (const auto j : found) {
+            EXPECT_LT(bruteDistance<Dim>(x[i], x[j], domain), radius + band) << i << " " << j;
+            const auto back = search.neighbours(j);
+            EXPECT_NE(std::find(back.begin(), back.end(), i), back.end()) << "asymmetric pair";
+        }
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            if (j != i && bruteDistance<Dim>(x[i], x[j], domain) < radius - band) {
+                EXPECT_EQ(found.count(static_cast<std::uint32_t>(j)), 1u)
+                    << "missed pair " << i << " " << j;
+                ++pairs;
+            }
+        }
+    }
+    EXPECT_GT(pairs, x.size()); // the test means something: many pairs exist
+}
+
+template <int Dim>
+std::vector<Vec<Dim>> randomCloud(std::size_t n, double size, unsigned seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, size);
+    std::vector<Vec<Dim>> x(n);
+    for (auto& p : x) {
+        for (int k = 0; k < Dim; ++k) {
+            p[k] = u(rng);
+        }
+    }
+    return x;
+}
+
+/// Points on multiples of `step`, which are the cell faces when step divides the cell size.
+template <int Dim>
+std::vector<Vec<Dim>> faceLattice(int n, double step) {
+    std::vector<Vec<Dim>> x;
+    const int nz = Dim == 3 ? n : 1;
+    for (int k = 0; k < nz; ++k) {
+        for (int j = 0; j < n; ++j) {
+            for (int i = 0; i < n; ++i) {
+                Vec<Dim> p;
+                p[0] = i * step;
+                p[1] = j * step;
+                if constexpr (Dim == 3) {
+                    p[2] = k * step;
+                }
+                x.push_back(p);
+            }
+        }
+    }
+    return x;
+}
+
+template <int Dim>
+PeriodicDomain<Dim> unitDomain(std::array<bool, Dim> periodic) {
+    return {Vec<Dim>::Zero(), Vec<Dim>::Ones(), periodic};
+}
+
+} // namespace
+
+TEST(NeighbourSearch, RandomCloud2D) {
+    compareWithBruteForce<2>(randomCloud<2>(1500, 1.0, 1), 0.06, std::nullopt);
+}
+
+TEST(NeighbourSearch, RandomCloud3D) {
+    compareWithBruteForce<3>(randomCloud<3>(1500, 1.0, 2), 0.15, std::nullopt);
+}
+
+TEST(NeighbourSearch, RandomCloud2DPeriodicX) {
+    compareWithBruteForce<2>(randomCloud<2>(1500, 1.0, 3), 0.07, unitDomain<2>({true, false}));
+}
+
+TEST(NeighbourSearch, RandomCloud2DPeriodicBoth) {
+    compareWithBruteForce<2>(randomCloud<2>(1500, 1.0, 4), 0.07, unitDomain<2>({true, true}));
+}
+
+TEST(NeighbourSearch, RandomCloud3DPeriodicXZ) {
+    compareWithBruteForce<3>(randomCloud<3>(1500, 1.0, 5), 0.16, unitDomain<3>({true, false, true}));
+}
+
+TEST(NeighbourSearch, ParticlesExactlyOnCellFaces) {
+    // radius 0.1 in a unit periodic box: cells of exactly 0.1, particles on every face.
+    compareWithBruteForce<2>(faceLattice<2>(20, 0.05), 0.1, std::nullopt);
+    compareWithBruteForce<2>(faceLattice<2>(20, 0.05), 0.1, unitDomain<2>({true, true}));
+    compareWithBruteForce<3>(faceLattice<3>(10, 0.1), 0.2, std::nullopt);
+    compareWithBruteForce<3>(faceLattice<3>(10, 0.1), 0.3, unitDomain<3>({true, true, true}));
+}
+
+TEST(NeighbourSearch, ParticlesOutsideThePeriodicBoxAreWrapped) {
+    auto x = randomCloud<2>(800, 1.0, 6);
+    for (std::size_t i = 0; i < x.size(); i += 3) {
+        x[i][0] += (i % 2 ? 1.0 : -1.0); // one period out
+    }
+    compareWithBruteForce<2>(x, 0.08, unitDomain<2>({true, false}));
+}
+
+TEST(NeighbourSearch, RefusesAPeriodShorterThanThreeRadii) {
+    EXPECT_THROW(NeighbourSearch<2>(0.4, unitDomain<2>({true, false})), std::invalid_argument);
+    EXPECT_NO_THROW(NeighbourSearch<2>(0.3, unitDomain<2>({true, false})));
+}
+
+TEST(NeighbourSearch, CellOrderIsAPermutationSortedByCell) {
+    auto x = randomCloud<3>(3000, 1.0, 7);
+    NeighbourSearch<3> search(0.1);
+    search.build(x);
+    auto order = search.cellOrder();
+    std::vector<std::size_t> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    for (std::size_t i = 0; i < sorted.size(); ++i) {
+        ASSERT_EQ(sorted[i], i);
+    }
+    // Reordering the particles keeps the pairs (as sets of ids).
+    ParticleSet<3> set;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        set.add(x[i], Eigen::Vector3d::Zero(), 1000.0, 0.0, 1.0, Kind::fluid, static_cast<std::int64_t>(i));
+    }
+    search.findNeighbours(set.position);
+    std::set<std::pair<std::int64_t, std::int64_t>> before;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        for (auto j : search.neighbours(i)) {
+            before.insert({set.id[i], set.id[j]});
+        }
+    }
+    set.reorder(order);
+    ASSERT_TRUE(set.consistent());
+    search.findNeighbours(set.position);
+    std::set<std::pair<std::int64_t, std::int64_t>> after;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        for (auto j : search.neighbours(i)) {
+            after.insert({set.id[i], set.id[j]});
+        }
+    }
+    EXPECT_EQ(before, after);
+    // In cell order, the particles of one cell are contiguous: a second build is the identity.
+    search.build(set.position);
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        ASSERT_EQ(search.cellOrder()[i], i);
+    }
+}
+
+TEST(NeighbourSearch, PointQueriesMatchBruteForce) {
+    const auto x = randomCloud<2>(2000, 1.0, 8);
+    NeighbourSearch<2> search(0.05, unitDomain<2>({true, false}));
+    search.build(x);
+    for (const Vec<2> p : {Vec<2>(0.5, 0.5), Vec<2>(0.001, 0.3), Vec<2>(0.999, 0.0), Vec<2>(2.3, 0.7)}) {
+        std::set<std::size_t> found;
+        search.forEachNeighbourOf(p, x, [&](std::size_t j) { found.insert(j); });
+        std::set<std::size_t> expected;
+        const std::optional<PeriodicDomain<2>> d = unitDomain<2>({true, false});
+        Vec<2> wrapped = p;
+        wrapped[0] -= std::floor(wrapped[0]);
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            if (bruteDistance<2>(wrapped, x[j], d) < 0.05) {
+                expected.insert(j);
+            }
+        }
+        EXPECT_EQ(found, expected);
+    }
+}
