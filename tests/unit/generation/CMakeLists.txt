@@ -1,1 +1,1 @@
-sluice_unit_test(generation test_generation.cpp)
+sluice_unit_test(generation test_ParticleGenerator.cpp)

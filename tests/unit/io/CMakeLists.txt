@@ -1,1 +1,2 @@
-sluice_unit_test(io test_io.cpp)
+sluice_unit_test(io test_ParticleFile.cpp test_CaseFiles.cpp)
+target_link_libraries(test_io PRIVATE VTK::CommonCore VTK::CommonDataModel VTK::IOXML)

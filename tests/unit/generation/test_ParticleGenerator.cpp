@@ -1,0 +1,170 @@
+#include "core/InputError.hpp"
+#include "generation/ParticleGenerator.hpp"
+#include "models/eos/TaitEquationOfState.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+using namespace sluice;
+
+namespace {
+
+io::FluidProperties water() {
+    io::FluidProperties f;
+    f.density = 1000.0;
+    f.soundSpeed = 50.0;
+    f.gravity = {0.0, -9.81, 0.0};
+    return f;
+}
+
+template <int Dim>
+generation::GeneratedParticles<Dim> generate(const std::string& yaml,
+                                             const io::FluidProperties& fluid = water()) {
+    const auto dict = core::Dictionary::fromString(yaml, "system/particleDict");
+    return generation::generateParticles<Dim>(dict, fluid, io::SphDict::EquationOfState{});
+}
+
+std::string errorOf(const std::string& yaml, int dim = 2) {
+    try {
+        if (dim == 2) {
+            generate<2>(yaml);
+        } else {
+            generate<3>(yaml);
+        }
+    } catch (const core::InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+
+} // namespace
+
+TEST(ParticleGenerator, BoxCountsAreLatticeCounts) {
+    // The issue's example: a 1 x 2 box at dx = 0.02 holds exactly 50 x 100 sites.
+    const auto g = generate<2>("dimensions: 2\nparticleSpacing: 0.02\nregions:\n"
+                               "  - {name: water, kind: fluid, box: {min: [0, 0], max: [1, 2]}}\n");
+    EXPECT_EQ(g.particles.size(), 5000u);
+    const auto g3 = generate<3>("dimensions: 3\nparticleSpacing: 0.1\nregions:\n"
+                                "  - {name: water, box: {min: [0, 0, 0], max: [1, 2, 0.5]}}\n");
+    EXPECT_EQ(g3.particles.size(), 10u * 20u * 5u);
+    // Masses rho0 dx^d, unique ids.
+    EXPECT_DOUBLE_EQ(g.particles.mass[17], 1000.0 * 0.02 * 0.02);
+    EXPECT_DOUBLE_EQ(g3.particles.mass[17], 1000.0 * 0.001);
+    std::set<std::int64_t> ids(g.particles.id.begin(), g.particles.id.end());
+    EXPECT_EQ(ids.size(), g.particles.size());
+}
+
+TEST(ParticleGenerator, WallsSurroundTheBoxWithoutOverlap) {
+    const auto g = generate<2>(R"(dimensions: 2
+particleSpacing: 0.1
+regions:
+  - {name: water, kind: fluid, box: {min: [0, 0], max: [1, 1]}}
+  - {name: tank, kind: wall, boxWalls: {min: [0, 0], max: [2, 1.5], layers: 3, open: [ymax]}}
+  - {name: lid, kind: movingWall, velocity: [1, 0], box: {min: [-1, -1], max: [3, 3]}}
+)");
+    ASSERT_EQ(g.regions.size(), 3u);
+    EXPECT_EQ(g.regions[0].count, 100u);
+    // Walls: 3 layers left, right and below a 20 x 15 box, open on top: (20 + 6) * 3 + 2 * 3 * 15.
+    EXPECT_EQ(g.regions[1].count, 26u * 3u + 2u * 3u * 15u);
+    // The lid covers everything; it only takes the sites nobody took: 40 x 40 minus the rest.
+    EXPECT_EQ(g.regions[2].count, 1600u - 100u - g.regions[1].count);
+    std::set<std::pair<long, long>> sites;
+    for (const auto& x : g.particles.position) {
+        EXPECT_TRUE(sites.insert({std::lround(x[0] / 0.1 - 0.5), std::lround(x[1] / 0.1 - 0.5)}).second)
+            << "two particles on one site";
+    }
+    const std::size_t lid = g.particles.size() - 1;
+    EXPECT_EQ(g.particles.kindOf(lid), particles::Kind::movingWall);
+    EXPECT_DOUBLE_EQ(g.particles.velocity[lid][0], 1.0);
+    // No wall particle inside the tank, and none above its open top.
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        if (g.particles.kindOf(i) == particles::Kind::wall) {
+            const auto& x = g.particles.position[i];
+            EXPECT_FALSE(x[0] > 0 && x[0] < 2 && x[1] > 0 && x[1] < 1.5);
+            EXPECT_LT(x[1], 1.5);
+        }
+    }
+}
+
+TEST(ParticleGenerator, HydrostaticPressureIsRhoGDepthWithTaitDensity) {
+    const auto g = generate<2>("dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
+                               "  - {name: water, box: {min: [0, 0], max: [0.5, 0.8]}, hydrostatic: true}\n");
+    const eos::TaitEquationOfState tait(1000.0, 50.0, 7.0);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        const double depth = 0.8 - g.particles.position[i][1];
+        worst = std::max(worst, std::abs(g.particles.pressure[i] - 1000.0 * 9.81 * depth));
+        EXPECT_NEAR(tait.pressure(g.particles.density[i]), g.particles.pressure[i], 1e-6);
+    }
+    EXPECT_LT(worst, 1e-9);
+    // Deepest particle: depth 0.8 - dx/2.
+    EXPECT_NEAR(*std::max_element(g.particles.pressure.begin(), g.particles.pressure.end()),
+                1000.0 * 9.81 * 0.795, 1e-9);
+    // soundSpeed: auto uses the column height 0.8 m.
+    auto fluid = water();
+    fluid.soundSpeed.reset();
+    const auto a = generate<2>("dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
+                               "  - {name: water, box: {min: [0, 0], max: [0.5, 0.8]}, hydrostatic: true}\n",
+                               fluid);
+    ASSERT_TRUE(a.soundSpeed);
+    EXPECT_NEAR(a.soundSpeed->value, 10.0 * std::sqrt(2.0 * 9.81 * 0.8), 1e-9);
+    // Gravity along -z in 3D.
+    fluid = water();
+    fluid.gravity = {0.0, 0.0, -9.81};
+    const auto g3 = generate<3>("dimensions: 3\nparticleSpacing: 0.1\nregions:\n"
+                                "  - {name: w, box: {min: [0, 0, 0], max: [1, 1, 2]}, hydrostatic: true}\n",
+                                fluid);
+    for (std::size_t i = 0; i < g3.particles.size(); ++i) {
+        EXPECT_NEAR(g3.particles.pressure[i], 1000.0 * 9.81 * (2.0 - g3.particles.position[i][2]), 1e-9);
+    }
+}
+
+TEST(ParticleGenerator, RoundShapesFillTheirVolume) {
+    const auto c = generate<2>("dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
+                               "  - {name: drop, circle: {centre: [0, 0], radius: 0.5}}\n");
+    EXPECT_NEAR(static_cast<double>(c.particles.size()) * 1e-4, std::numbers::pi * 0.25, 0.003);
+    const auto s = generate<3>("dimensions: 3\nparticleSpacing: 0.05\nregions:\n"
+                               "  - {name: ball, sphere: {centre: [0, 0, 0], radius: 1}}\n");
+    EXPECT_NEAR(static_cast<double>(s.particles.size()) * 1.25e-4, 4.0 / 3.0 * std::numbers::pi, 0.01);
+    const auto y = generate<3>("dimensions: 3\nparticleSpacing: 0.05\nregions:\n"
+                               "  - {name: pipe, cylinder: {start: [0, 0, 0], end: [0, 0, 2], radius: 0.5}}\n");
+    EXPECT_NEAR(static_cast<double>(y.particles.size()) * 1.25e-4, std::numbers::pi * 0.25 * 2.0, 0.01);
+}
+
+TEST(ParticleGenerator, BadRegionsAreClearErrors) {
+    const std::string head = "dimensions: 2\nparticleSpacing: 0.1\nregions:\n";
+    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [1, 1]}}\n"
+                             "  - {name: b, box: {min: [0.2, 0.2], max: [0.8, 0.8]}}\n")
+                  .find("region 'b' fills no particle"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [0.01, 0.01]}}\n")
+                  .find("system/particleDict:4: key 'regions[0].box': region 'a' fills no particle"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, cone: {min: [0, 0]}}\n").find("valid shapes: box, boxWalls"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, bx: {min: [0, 0]}}\n").find("did you mean 'box'"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [1, 1]}, circle: {centre: [0, 0], radius: 1}}\n")
+                  .find("two shapes"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, sphere: {centre: [0, 0], radius: 1}}\n").find("use circle"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [1, 0], max: [0, 1]}}\n").find("min below max"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, kind: water, box: {min: [0, 0], max: [1, 1]}}\n")
+                  .find("fluid, wall, movingWall"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, kind: wall, hydrostatic: true, box: {min: [0, 0], max: [1, 1]}}\n")
+                  .find("fluid regions"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, boxWalls: {min: [0, 0], max: [1, 1], open: [top]}}\n")
+                  .find("xmin, xmax, ymin, ymax"),
+              std::string::npos);
+    EXPECT_NE(errorOf("dimensions: 2\nparticleSpacing: -0.1\nregions: []\n").find("positive"),
+              std::string::npos);
+    EXPECT_NE(errorOf("dimensions: 2\nparticleSpacing: 0.1\nregions: []\n").find("at least one region"),
+              std::string::npos);
+}

@@ -1,2 +1,0 @@
-// placeholder until the tests land
-#include <gtest/gtest.h>

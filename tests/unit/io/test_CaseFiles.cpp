@@ -1,0 +1,96 @@
+#include "core/InputError.hpp"
+#include "io/FluidProperties.hpp"
+#include "io/SphDict.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+using namespace sluice;
+namespace fs = std::filesystem;
+
+namespace {
+fs::path writeFile(const std::string& name, const std::string& text) {
+    const fs::path file = fs::temp_directory_path() / ("sluice_test_" + name);
+    std::ofstream(file) << text;
+    return file;
+}
+
+std::string errorOf(const fs::path& file, bool sph) {
+    try {
+        if (sph) {
+            io::readSphDict(file);
+        } else {
+            io::readFluidProperties(file, 2);
+        }
+    } catch (const core::InputError& e) {
+        return e.what();
+    }
+    return "no error";
+}
+} // namespace
+
+TEST(FluidProperties, ReadsDefaultsAndViscosityEitherWay) {
+    const auto f = writeFile("fp1", "density: 998\nkinematicViscosity: 1.0e-6\n");
+    const auto fluid = io::readFluidProperties(f, 2);
+    EXPECT_DOUBLE_EQ(fluid.density, 998);
+    EXPECT_DOUBLE_EQ(fluid.kinematicViscosity, 1e-6);
+    EXPECT_FALSE(fluid.soundSpeed);
+    EXPECT_EQ(fluid.gravity, Eigen::Vector3d(0, -9.81, 0));
+    const auto g = writeFile("fp2", "density: 1000\ndynamicViscosity: 2.0e-3\nsoundSpeed: 40\ngravity: [0, 0, -9.81]\n");
+    const auto fluid3 = io::readFluidProperties(g, 3);
+    EXPECT_DOUBLE_EQ(fluid3.kinematicViscosity, 2e-6);
+    EXPECT_DOUBLE_EQ(*fluid3.soundSpeed, 40);
+    EXPECT_NE(errorOf(g, false).find("2D vector"), std::string::npos); // read as 2D
+    const auto both = writeFile("fp3", "density: 1000\ndynamicViscosity: 1e-3\nkinematicViscosity: 1e-6\n");
+    EXPECT_NE(errorOf(both, false).find("not both"), std::string::npos);
+    const auto negative = writeFile("fp4", "density: 1000\nkinematicViscosity: -1e-6\n");
+    EXPECT_NE(errorOf(negative, false).find(":2: key 'kinematicViscosity'"), std::string::npos);
+    fs::remove(f);
+    fs::remove(g);
+    fs::remove(both);
+    fs::remove(negative);
+}
+
+TEST(FluidProperties, AutoSoundSpeedFollowsTheCaseFormula) {
+    io::FluidProperties fluid;
+    const auto c = io::autoSoundSpeed(fluid, 2.0, 0.0);
+    EXPECT_NEAR(c.value, 10.0 * std::sqrt(2.0 * 9.81 * 2.0), 1e-12);
+    EXPECT_NE(c.reason.find("sqrt(2 |g| H)"), std::string::npos);
+    EXPECT_NEAR(io::autoSoundSpeed(fluid, 0.01, 5.0).value, 50.0, 1e-12);
+    fluid.gravity.setZero();
+    EXPECT_THROW(io::autoSoundSpeed(fluid, 1.0, 0.0), core::InputError);
+}
+
+TEST(SphDict, DefaultsAndChecks) {
+    const auto f = writeFile("sph1", "dimensions: 2\ntime:\n  endTime: 0.5\n");
+    const auto s = io::readSphDict(f);
+    EXPECT_EQ(s.solver, "wcsph");
+    EXPECT_EQ(s.kernel.type, "wendlandC2");
+    EXPECT_DOUBLE_EQ(s.kernel.smoothingLengthRatio, 1.3);
+    EXPECT_DOUBLE_EQ(s.time.endTime, 0.5);
+    EXPECT_DOUBLE_EQ(s.time.courantNumber, 0.25);
+    EXPECT_FALSE(s.time.fixedDeltaT);
+    EXPECT_EQ(s.integrator.type, "leapfrog");
+
+    const std::vector<std::pair<std::string, std::string>> bad{
+        {"dimensions: 4\ntime: {endTime: 1}\n", ":1: key 'dimensions': expected one of 2, 3"},
+        {"dimensions: 2\n", "key 'time'"},
+        {"dimensions: 2\ntime: {endTime: 1, courantNumber: 1.5}\n", "time.courantNumber"},
+        {"dimensions: 2\ntime: {endTime: 1}\nkernel: {type: gauss}\n", "cubicSpline, wendlandC2, quinticSpline"},
+        {"dimensions: 2\ntime: {endTime: 1}\npressureSolver: {minIterations: 5, maxIterations: 3}\n", "must not exceed"},
+        {"dimensions: 2\ntime: {endTime: 1}\ndomain: {min: [0, 0], max: [1, 0], periodic: [x]}\n", "below domain.max"},
+        {"dimensions: 2\ntime: {endTime: 1}\ndomain: {min: [0, 0], max: [1, 1], periodic: [z]}\n", "among x, y"},
+        {"dimensions: 2\ntime: {endTime: 1}\nviscosity: {minimumDistanceFactor: 1}\n", "in (0, 1)"},
+        {"dimensions: 2\ntime: {endTime: 1, fixedDeltaT: -1}\n", "positive number or none"},
+    };
+    for (std::size_t i = 0; i < bad.size(); ++i) {
+        const auto file = writeFile("sphbad" + std::to_string(i), bad[i].first);
+        const std::string what = errorOf(file, true);
+        EXPECT_NE(what.find(bad[i].second), std::string::npos) << bad[i].first << " -> " << what;
+        EXPECT_NE(what.find(file.string() + ":"), std::string::npos) << what;
+        fs::remove(file);
+    }
+    fs::remove(f);
+}

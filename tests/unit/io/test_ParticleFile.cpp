@@ -1,0 +1,223 @@
+#include "core/InputError.hpp"
+#include "core/Time.hpp"
+#include "io/ParticleFile.hpp"
+#include "io/TimeDirectories.hpp"
+
+#include <gtest/gtest.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+using namespace sluice;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::temp_directory_path() / ("sluice_test_io_" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+template <int Dim>
+particles::ParticleSet<Dim> randomSet(std::size_t n) {
+    std::mt19937_64 rng(42);
+    std::normal_distribution<double> u(0.0, 1.0);
+    particles::ParticleSet<Dim> set;
+    for (std::size_t i = 0; i < n; ++i) {
+        typename particles::ParticleSet<Dim>::Vec x;
+        typename particles::ParticleSet<Dim>::Vec v;
+        for (int k = 0; k < Dim; ++k) {
+            x[k] = u(rng);
+            v[k] = u(rng) * 1e-7; // values that a text format would round
+        }
+        set.add(x, v, 1000.0 + u(rng), u(rng) * 1e4, 0.001 * (1.0 + std::abs(u(rng))),
+                static_cast<particles::Kind>(i % 3), static_cast<std::int64_t>(i * 7 + (1LL << 40)));
+    }
+    return set;
+}
+
+template <class T>
+bool bitEqual(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+template <int Dim>
+void roundTrip() {
+    const auto dir = scratch("roundtrip" + std::to_string(Dim));
+    const auto set = randomSet<Dim>(1000);
+    io::writeParticleFile<Dim>(dir / "particles.vtp", set, 0.125, 0.01);
+    const auto back = io::readParticleFile<Dim>(dir / "particles.vtp");
+    EXPECT_TRUE(bitEqual(set.position, back.particles.position));
+    EXPECT_TRUE(bitEqual(set.velocity, back.particles.velocity));
+    EXPECT_TRUE(bitEqual(set.density, back.particles.density));
+    EXPECT_TRUE(bitEqual(set.pressure, back.particles.pressure));
+    EXPECT_TRUE(bitEqual(set.mass, back.particles.mass));
+    EXPECT_TRUE(bitEqual(set.kind, back.particles.kind));
+    EXPECT_TRUE(bitEqual(set.id, back.particles.id));
+    EXPECT_EQ(back.time, 0.125);
+    ASSERT_TRUE(back.particleSpacing);
+    EXPECT_EQ(*back.particleSpacing, 0.01);
+    // Binary appended and compressed, as the case format says.
+    std::ifstream in(dir / "particles.vtp", std::ios::binary);
+    const std::string head((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(head.find("compressor=\"vtkZLibDataCompressor\""), std::string::npos);
+    EXPECT_NE(head.find("format=\"appended\""), std::string::npos);
+    EXPECT_NE(head.find("<AppendedData encoding=\"raw\">"), std::string::npos);
+    fs::remove_all(dir);
+}
+
+/// Writes a .vtp by hand with VTK, leaving out or changing one array.
+void writeBroken(const fs::path& file, const std::string& omit, const std::string& threeComponent,
+                 double kindValue = 0.0, bool duplicateIds = false, double z = 0.0) {
+    vtkNew<vtkPoints> points;
+    points->InsertNextPoint(0.0, 0.0, z);
+    points->InsertNextPoint(1.0, 0.0, 0.0);
+    vtkNew<vtkPolyData> poly;
+    poly->SetPoints(points);
+    const auto add = [&](const char* name, int comps, double value) {
+        if (omit == name) {
+            return;
+        }
+        vtkNew<vtkDoubleArray> a;
+        a->SetName(name);
+        a->SetNumberOfComponents(threeComponent == name ? 3 : comps);
+        a->SetNumberOfTuples(2);
+        a->Fill(value);
+        poly->GetPointData()->AddArray(a);
+    };
+    add("velocity", 3, 0.0);
+    add("density", 1, 1000.0);
+    add("pressure", 1, 0.0);
+    add("mass", 1, 1.0);
+    if (omit != "kind") {
+        vtkNew<vtkIntArray> k;
+        k->SetName("kind");
+        k->SetNumberOfTuples(2);
+        k->SetValue(0, static_cast<int>(kindValue));
+        k->SetValue(1, 0);
+        poly->GetPointData()->AddArray(k);
+    }
+    if (omit != "id") {
+        vtkNew<vtkTypeInt64Array> id;
+        id->SetName("id");
+        id->SetNumberOfTuples(2);
+        id->SetValue(0, 5);
+        id->SetValue(1, duplicateIds ? 5 : 6);
+        poly->GetPointData()->AddArray(id);
+    }
+    vtkNew<vtkXMLPolyDataWriter> w;
+    w->SetFileName(file.c_str());
+    w->SetInputData(poly);
+    ASSERT_EQ(w->Write(), 1);
+}
+
+std::string readError(const fs::path& file) {
+    try {
+        io::readParticleFile<2>(file);
+    } catch (const core::InputError& e) {
+        EXPECT_EQ(e.file(), file.string());
+        return e.what();
+    }
+    ADD_FAILURE() << "no error for " << file;
+    return "";
+}
+
+} // namespace
+
+TEST(ParticleFile, RoundTripIsBitExact2D) { roundTrip<2>(); }
+TEST(ParticleFile, RoundTripIsBitExact3D) { roundTrip<3>(); }
+
+TEST(ParticleFile, ExtraArraysAreWritten) {
+    const auto dir = scratch("extra");
+    const auto set = randomSet<2>(10);
+    io::ExtraArray a{"neighbourCount", 1, std::vector<double>(10, 3.0)};
+    io::writeParticleFile<2>(dir / "p.vtp", set, 0.0, 0.01, {a});
+    std::ifstream in(dir / "p.vtp");
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("Name=\"neighbourCount\""), std::string::npos);
+    EXPECT_NO_THROW(io::readParticleFile<2>(dir / "p.vtp"));
+    fs::remove_all(dir);
+}
+
+TEST(ParticleFile, BadFilesGiveClearErrors) {
+    const auto dir = scratch("broken");
+    writeBroken(dir / "good.vtp", "", "");
+    EXPECT_NO_THROW(io::readParticleFile<2>(dir / "good.vtp"));
+
+    writeBroken(dir / "noMass.vtp", "mass", "");
+    EXPECT_NE(readError(dir / "noMass.vtp").find("'mass' is missing"), std::string::npos);
+    writeBroken(dir / "noId.vtp", "id", "");
+    EXPECT_NE(readError(dir / "noId.vtp").find("'id' is missing"), std::string::npos);
+    writeBroken(dir / "vectorDensity.vtp", "", "density");
+    EXPECT_NE(readError(dir / "vectorDensity.vtp").find("array 'density': expected 1 component(s), found 3"),
+              std::string::npos);
+    writeBroken(dir / "badKind.vtp", "", "", 7.0);
+    EXPECT_NE(readError(dir / "badKind.vtp").find("kind"), std::string::npos);
+    writeBroken(dir / "dupIds.vtp", "", "", 0.0, true);
+    EXPECT_NE(readError(dir / "dupIds.vtp").find("unique"), std::string::npos);
+    writeBroken(dir / "z.vtp", "", "", 0.0, false, 0.5);
+    EXPECT_NE(readError(dir / "z.vtp").find("z = 0"), std::string::npos);
+    EXPECT_NO_THROW(io::readParticleFile<3>(dir / "z.vtp"));
+
+    std::ofstream(dir / "text.vtp") << "dimensions: 2\nthis is not VTK\n";
+    EXPECT_NE(readError(dir / "text.vtp").find("expected a VTK XML PolyData file"), std::string::npos);
+    std::ofstream(dir / "truncated.vtp") << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece";
+    EXPECT_NE(readError(dir / "truncated.vtp").find("VTK cannot read it"), std::string::npos);
+    EXPECT_NE(readError(dir / "absent.vtp").find("does not exist"), std::string::npos);
+    fs::remove_all(dir);
+}
+
+TEST(TimeDirectories, AppearWholeAndThePvdListsThemInOrder) {
+    const auto caseDir = scratch("case") / "myCase";
+    fs::create_directories(caseDir);
+    const auto set = randomSet<2>(50);
+    for (const double t : {0.0, 0.1, 0.05, 1.25}) {
+        io::writeTimeDirectory<2>(caseDir, t, set, 0.01);
+    }
+    // Rewriting an existing time replaces it.
+    io::writeTimeDirectory<2>(caseDir, 0.05, set, 0.01);
+    const auto entries = io::readPvd(caseDir / "myCase.pvd");
+    ASSERT_EQ(entries.size(), 4u);
+    EXPECT_EQ(entries[0].file, "0/particles.vtp");
+    EXPECT_EQ(entries[1].file, "0.05/particles.vtp");
+    EXPECT_DOUBLE_EQ(entries[2].time, 0.1);
+    EXPECT_EQ(entries[3].file, "1.25/particles.vtp");
+    for (const auto& e : entries) {
+        EXPECT_TRUE(fs::exists(caseDir / e.file));
+    }
+    // Nothing temporary is left behind.
+    for (const auto& entry : fs::directory_iterator(caseDir)) {
+        EXPECT_NE(entry.path().filename().string().front(), '.') << entry.path();
+    }
+    EXPECT_EQ(io::caseName(caseDir), "myCase");
+    fs::remove_all(caseDir.parent_path());
+}
+
+TEST(TimeDirectories, AFailedWriteLeavesNoTimeDirectory) {
+    const auto caseDir = scratch("failed");
+    particles::ParticleSet<2> set = randomSet<2>(5);
+    // Make the write fail: the staging directory cannot be created inside a read-only case.
+    fs::permissions(caseDir, fs::perms::owner_read | fs::perms::owner_exec);
+    if (::geteuid() == 0) {
+        // root ignores permissions; use a case directory that is a file instead.
+        fs::permissions(caseDir, fs::perms::owner_all);
+        fs::remove_all(caseDir);
+        std::ofstream(caseDir) << "not a directory";
+    }
+    EXPECT_ANY_THROW(io::writeTimeDirectory<2>(caseDir, 0.5, set, 0.01));
+    EXPECT_FALSE(fs::exists(caseDir / "0.5"));
+    fs::permissions(caseDir, fs::perms::owner_all);
+    fs::remove_all(caseDir);
+}
