@@ -11,6 +11,10 @@ option(SLUICE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SLUICE_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SLUICE_NATIVE "Tune for this CPU (-march=native); for benchmarks only" OFF)
 
+# Every executable (applications, tests, benchmarks) lands in <build>/bin, which the case tests
+# put first on PATH; ./Allwmake installs the applications into <source>/bin.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SluiceWarnings)
 

@@ -81,10 +81,11 @@ std::optional<T> convert(const YAML::Node& node) {
 
 } // namespace
 
-Dictionary::Dictionary(YAML::Node node, std::string file, std::string path)
+Dictionary::Dictionary(YAML::Node node, std::string file, std::string path, int ownLine)
     : node_(std::move(node))
     , file_(std::move(file))
-    , path_(std::move(path)) {
+    , path_(std::move(path))
+    , ownLine_(ownLine) {
     checkDuplicateKeys();
 }
 
@@ -107,6 +108,9 @@ Dictionary Dictionary::fromString(const std::string& text, const std::string& fi
 }
 
 Dictionary Dictionary::fromFile(const std::filesystem::path& file) {
+    if (std::filesystem::is_directory(file)) {
+        throw InputError(file.string(), 0, "", "expected a file, found a directory");
+    }
     std::ifstream in(file);
     if (!in) {
         throw InputError(file.string(), 0, "",
@@ -138,6 +142,9 @@ int Dictionary::line(const std::string& key) const {
                 return lineOf(entry.first);
             }
         }
+    }
+    if (ownLine_ > 0) {
+        return ownLine_;
     }
     const int own = lineOf(node_);
     return own > 0 ? own : 1;
@@ -294,7 +301,7 @@ Dictionary Dictionary::subDict(const std::string& key) const {
     if (!value.IsMap()) {
         fail(key, "a dictionary of 'key: value' entries");
     }
-    return Dictionary(value, file_, keyPath(key));
+    return Dictionary(value, file_, keyPath(key), line(key));
 }
 
 Dictionary Dictionary::subDictOrEmpty(const std::string& key) const {
@@ -302,8 +309,7 @@ Dictionary Dictionary::subDictOrEmpty(const std::string& key) const {
         return subDict(key);
     }
     YAML::Node empty(YAML::NodeType::Map);
-    Dictionary d(empty, file_, keyPath(key));
-    return d;
+    return Dictionary(empty, file_, keyPath(key), line());
 }
 
 std::vector<Dictionary> Dictionary::dictList(const std::string& key) const {

@@ -133,13 +133,14 @@ public:
     std::string found(const std::string& key) const;
 
 private:
-    Dictionary(YAML::Node node, std::string file, std::string path);
+    Dictionary(YAML::Node node, std::string file, std::string path, int ownLine = 0);
     YAML::Node required(const std::string& key) const;
     void checkDuplicateKeys() const;
 
     YAML::Node node_;
     std::string file_;
     std::string path_;
+    int ownLine_ = 0; ///< line of this dictionary's key in its parent (0: use the node's mark)
 };
 
 } // namespace sluice::core

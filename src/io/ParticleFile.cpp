@@ -142,6 +142,9 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
     const auto fail = [&name](const std::string& what) -> core::InputError {
         return core::InputError(name, 0, "", what);
     };
+    if (std::filesystem::is_directory(file)) {
+        throw fail("the particle file cannot be read: it is a directory");
+    }
     {
         std::ifstream probe(file);
         if (!probe) {

@@ -76,7 +76,7 @@ TEST(Dictionary, ErrorsNameFileLineKeyExpectedAndFound) {
     EXPECT_NE(std::string(notNumber.what()).find("found 'high'"), std::string::npos);
     const auto missing = expectInputError([&] { time.get<double>("maxDeltaT"); });
     EXPECT_EQ(missing.key(), "time.maxDeltaT");
-    EXPECT_EQ(missing.line(), 3);
+    EXPECT_EQ(missing.line(), 2); // the line of "time:", the dictionary that lacks the key
     EXPECT_NE(std::string(missing.what()).find("missing"), std::string::npos);
     const auto nan = expectInputError([&] { d.get<double>("bad"); });
     EXPECT_NE(std::string(nan.what()).find("finite"), std::string::npos) << nan.what();

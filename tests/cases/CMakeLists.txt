@@ -1,0 +1,12 @@
+# Case tests: the applications run on real case directories, label "case".
+# Each runs with the freshly built executables first on PATH.
+set(SLUICE_TEST_ENV "PATH=${PROJECT_BINARY_DIR}/bin:$ENV{PATH}" "SLUICE_DIR=${PROJECT_SOURCE_DIR}")
+
+add_test(NAME case.brokenInputs
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/brokenInputs/run.sh)
+add_test(NAME case.damBreak2D.particleGenInParaView
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/damBreak2D/run.sh)
+add_test(NAME case.runFunctions
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions/run.sh)
+set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
+                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600)

@@ -1,0 +1,261 @@
+#!/usr/bin/env bash
+# The broken-input corpus: each entry breaks one file of a small good case (base/) and runs an
+# application on it. Every entry must give exit status 1 (not a crash, not 0), one "Error:"
+# message naming the file, the line where the file has lines, and the expected words, and
+# must leave nothing written (no 0/ directory from a failed particleGen).
+set -uo pipefail
+here="$(cd "$(dirname "$(readlink -f "$0")")" && pwd)"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+entries=0
+
+# broken NAME APP FILE LINE EXPECTED < new content of FILE (or "-" to delete FILE)
+#   LINE: the line the message must name (file:LINE:), or - for files without lines.
+broken() {
+    local name="$1" app="$2" file="$3" line="$4" expected="$5"
+    entries=$((entries + 1))
+    local c="$work/$name"
+    cp -r "$here/base" "$c"
+    if [ "$app" = checkCase ]; then
+        (cd "$c" && particleGen >/dev/null 2>&1) || { echo "FAILED $name: the base case does not generate"; failed=$((failed + 1)); return; }
+    fi
+    local content
+    content=$(cat)
+    if [ "$content" = "-" ]; then
+        rm -f "$c/$file"
+    elif [ -n "$content" ]; then
+        printf '%s\n' "$content" > "$c/$file"
+    fi
+    if [ -n "${PREPARE:-}" ]; then
+        (cd "$c" && eval "$PREPARE")
+    fi
+    local status=0
+    (cd "$c" && "$app" > stdout 2> stderr) || status=$?
+    local err
+    err=$(cat "$c/stderr")
+    local why=""
+    [ "$status" -eq 1 ] || why="exit status $status, expected 1"
+    [[ "$err" == *"Error: "* ]] || why="$why; no 'Error:' message"
+    [[ "$err" == *"$file"* ]] || why="$why; the message does not name $file"
+    if [ "$line" != - ]; then
+        [[ "$err" == *"$file:$line:"* ]] || why="$why; the message does not name line $line"
+    fi
+    [[ "$err" == *"$expected"* ]] || why="$why; the message lacks '$expected'"
+    if [ "$app" = particleGen ] && [ -e "$c/0" ]; then
+        why="$why; a failed particleGen left 0/ behind"
+    fi
+    if [ -z "$why" ]; then
+        passed=$((passed + 1))
+        echo "ok   $name: $(grep 'Error:' "$c/stderr" | head -n 1)"
+    else
+        failed=$((failed + 1))
+        echo "FAILED $name: ${why#; }"
+        sed 's/^/       /' "$c/stderr"
+    fi
+}
+
+export PATH
+
+# yaml-cpp notices the unclosed [ of line 4 on line 5, and says so.
+broken yamlSyntaxError checkCase system/sphDict 5 "YAML syntax error" <<'YAML'
+solver: wcsph
+dimensions: 2
+kernel:
+  type: [wendlandC2
+time:
+  endTime: 0.1
+YAML
+
+broken missingRequiredKey checkCase system/sphDict 3 "required key is missing" <<'YAML'
+solver: wcsph
+dimensions: 2
+time:
+  writeInterval: 0.01
+YAML
+
+broken wrongType particleGen system/particleDict 2 "expected a positive number, found 'fine'" <<'YAML'
+dimensions: 2
+particleSpacing: fine
+regions:
+  - {name: water, box: {min: [0, 0], max: [0.1, 0.2]}}
+YAML
+
+broken unknownKernel checkCase system/sphDict 4 "cubicSpline, wendlandC2, quinticSpline" <<'YAML'
+solver: wcsph
+dimensions: 2
+kernel:
+  type: gaussian
+time:
+  endTime: 0.1
+YAML
+
+broken unknownSolver checkCase system/sphDict 1 "expected one of wcsph, iisph" <<'YAML'
+solver: sph
+dimensions: 2
+time:
+  endTime: 0.1
+YAML
+
+broken unknownShape particleGen system/particleDict 6 "valid shapes: box, boxWalls, circle, cylinder, sphere" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions:
+  - name: water
+    kind: fluid
+    cone: {apex: [0, 0], radius: 0.1}
+YAML
+
+broken negativeSpacing particleGen system/particleDict 2 "expected a positive number, found '-0.01'" <<'YAML'
+dimensions: 2
+particleSpacing: -0.01
+regions:
+  - {name: water, box: {min: [0, 0], max: [0.1, 0.2]}}
+YAML
+
+# An empty content keeps the file as in base/: here fluidProperties with its 2-component gravity.
+PREPARE='sed -i "s/dimensions: 2/dimensions: 3/; s/\[0, 0\]/[0, 0, 0]/g; s/\[0.1, 0.2\]/[0.1, 0.2, 0.1]/; s/\[0.3, 0.3\]/[0.3, 0.3, 0.3]/" system/particleDict; sed -i "s/dimensions: 2/dimensions: 3/" system/sphDict' \
+broken gravity2DIn3DParticles particleGen constant/fluidProperties 4 "found [0, -9.81]" <<'YAML'
+YAML
+
+broken regionFillsNothing particleGen system/particleDict 8 "region 'inner' fills no particle" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions:
+  - name: water
+    box: {min: [0, 0], max: [0.1, 0.2]}
+  - name: inner
+    kind: fluid
+    box: {min: [0.02, 0.02], max: [0.05, 0.05]}
+YAML
+
+broken boxMinAboveMax particleGen system/particleDict 4 "min below max" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions:
+  - {name: water, box: {min: [0.1, 0], max: [0, 0.2]}}
+YAML
+
+broken unknownKind particleGen system/particleDict 5 "expected one of fluid, wall, movingWall, found 'water'" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions:
+  - name: water
+    kind: water
+    box: {min: [0, 0], max: [0.1, 0.2]}
+YAML
+
+broken hydrostaticWall particleGen system/particleDict 6 "hydrostatic applies to fluid regions" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions:
+  - name: tank
+    kind: wall
+    hydrostatic: true
+    box: {min: [0, 0], max: [0.1, 0.2]}
+YAML
+
+broken sphereIn2D particleGen system/particleDict 5 "sphere is a 3D shape" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions:
+  - name: ball
+    sphere: {centre: [0, 0], radius: 0.1}
+YAML
+
+broken dimensionsDisagree particleGen system/particleDict 1 "expected 2 as in" <<'YAML'
+dimensions: 3
+particleSpacing: 0.01
+regions:
+  - {name: water, box: {min: [0, 0, 0], max: [0.1, 0.2, 0.1]}}
+YAML
+
+broken emptyRegionList particleGen system/particleDict 3 "at least one region" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions: []
+YAML
+
+broken notANumberDensity checkCase constant/fluidProperties 1 "expected a positive number, found '.nan'" <<'YAML'
+density: .nan
+gravity: [0, -9.81]
+YAML
+
+broken bothViscosities checkCase constant/fluidProperties 3 "not both" <<'YAML'
+density: 1000
+dynamicViscosity: 1.0e-3
+kinematicViscosity: 1.0e-6
+YAML
+
+broken negativeSoundSpeed checkCase constant/fluidProperties 2 "a positive number or auto" <<'YAML'
+density: 1000
+soundSpeed: -5
+YAML
+
+broken courantOutOfRange checkCase system/sphDict 5 "a number in (0, 1]" <<'YAML'
+solver: wcsph
+dimensions: 2
+time:
+  endTime: 0.1
+  courantNumber: 2
+YAML
+
+broken minIterationsAboveMax checkCase system/sphDict 5 "must not exceed maxIterations" <<'YAML'
+solver: iisph
+dimensions: 2
+pressureSolver:
+  maxIterations: 5
+  minIterations: 10
+time:
+  endTime: 0.1
+YAML
+
+broken periodicUnknownAxis checkCase system/sphDict 6 "among x, y, found 'w'" <<'YAML'
+solver: wcsph
+dimensions: 2
+domain:
+  min: [0, 0]
+  max: [1, 1]
+  periodic: [w]
+time:
+  endTime: 0.1
+YAML
+
+broken duplicateKey checkCase system/sphDict 5 "appears twice (first on line 3)" <<'YAML'
+solver: wcsph
+dimensions: 2
+time:
+  endTime: 0.1
+time:
+  endTime: 0.2
+YAML
+
+broken notADictionary checkCase system/sphDict 1 "expected a YAML dictionary" <<'YAML'
+- solver
+- wcsph
+YAML
+
+broken missingParticleDict particleGen system/particleDict - "the file does not exist" <<'YAML'
+-
+YAML
+
+broken particlesNotVtk checkCase 0/particles.vtp - "expected a VTK XML PolyData file" <<'YAML'
+this is a text file, not particles
+YAML
+
+PREPARE='head -c 600 0/particles.vtp > cut && mv cut 0/particles.vtp' \
+broken particlesTruncated checkCase 0/particles.vtp - "VTK cannot read it" <<'YAML'
+YAML
+
+PREPARE='LC_ALL=C sed -i "s/Name=\"mass\"/Name=\"masz\"/" 0/particles.vtp' \
+broken particlesMissingArray checkCase 0/particles.vtp - "the point-data array 'mass' is missing" <<'YAML'
+YAML
+
+PREPARE='chmod 000 0/particles.vtp; [ "$(id -u)" = 0 ] && rm 0/particles.vtp && mkdir 0/particles.vtp' \
+broken particlesUnreadable checkCase 0/particles.vtp - "the particle file cannot be read" <<'YAML'
+YAML
+
+echo "broken-input corpus: $entries entries"
+echo "$passed passed, $failed failed"
+[ "$failed" -eq 0 ] && [ "$entries" -ge 15 ]
