@@ -23,6 +23,7 @@ NeighbourSearch<Dim>::NeighbourSearch(double radius, std::optional<PeriodicDomai
             if (!periodic_[k]) {
                 continue;
             }
+            anyPeriodic_ = true;
             const double length = domain->max[k] - domain->min[k];
             if (!(length >= 3.0 * radius)) {
                 throw std::invalid_argument(
@@ -32,7 +33,7 @@ NeighbourSearch<Dim>::NeighbourSearch(double radius, std::optional<PeriodicDomai
             period_[k] = length;
             invPeriod_[k] = 1.0 / length;
             origin_[k] = domain->min[k];
-            cells_[k] = static_cast<long>(std::floor(length / radius));
+            cells_[k] = static_cast<long>(std::floor(length * cellsPerRadius / radius));
             cellSize_[k] = length / static_cast<double>(cells_[k]);
             invCellSize_[k] = 1.0 / cellSize_[k];
         }
@@ -89,8 +90,8 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
             if (n == 0 || !std::isfinite(lo[k]) || !std::isfinite(hi[k])) {
                 lo[k] = hi[k] = 0.0;
             }
-            cellSize_[k] = radius_;
-            invCellSize_[k] = 1.0 / radius_;
+            cellSize_[k] = radius_ / cellsPerRadius;
+            invCellSize_[k] = cellsPerRadius / radius_;
             origin_[k] = lo[k];
             const double extent = (hi[k] - lo[k]) * invCellSize_[k];
             if (extent > 1e8) {
@@ -100,7 +101,7 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
         }
         total *= cells_[k];
     }
-    if (total > 64 * std::max<long>(n, 1024)) {
+    if (total > 512 * std::max<long>(n, 1024)) {
         throw std::runtime_error("NeighbourSearch: the particles' bounding box needs " +
                                  std::to_string(total) + " cells for " + std::to_string(n) +
                                  " particles; a particle has probably left the domain");
@@ -129,51 +130,112 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
         cellStart_[c] = cellStart_[c - 1];
     }
     cellStart_[0] = 0;
+
+    sortedPosition_.resize(positions.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t s = 0; s < n; ++s) {
+        sortedPosition_[s] = positions[sortedIndex_[s]];
+    }
+}
+
+template <int Dim>
+std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi,
+                                                    std::vector<Index>& buffer,
+                                                    std::size_t count) const {
+    const auto c = cellCoordinates(xi);
+    // Rows of cells along x are contiguous in the cell order, so the three cells of a stencil
+    // row are one range of sorted particles (three ranges where x wraps around). Every
+    // candidate is written and the count advances only for a neighbour: no branch to mispredict
+    // in the innermost loop, where most candidates are rejected.
+    const auto scanRange = [&](std::size_t first, std::size_t last) {
+        if (count + (last - first) > buffer.size()) {
+            buffer.resize(std::max(2 * buffer.size(), count + (last - first) + 1024));
+        }
+        Index* out = buffer.data();
+        const std::size_t* index = sortedIndex_.data();
+        const Vec* x = sortedPosition_.data();
+        std::size_t k = count;
+        for (std::size_t s = first; s < last; ++s) {
+            const std::size_t j = index[s];
+            out[k] = static_cast<Index>(j);
+            const bool near = separation(xi, x[s]).squaredNorm() < radius2_;
+            k += static_cast<std::size_t>(near & (j != i));
+        }
+        count = k;
+    };
+    constexpr long w = cellsPerRadius;
+    const auto scanRow = [&](std::array<long, Dim> row) {
+        if (!periodic_[0]) {
+            row[0] = std::max<long>(c[0] - w, 0);
+            const long first = linearCell(row);
+            if (first < 0) {
+                return;
+            }
+            const long span = std::min<long>(c[0] + w, cells_[0] - 1) - row[0];
+            scanRange(cellStart_[first], cellStart_[first + span + 1]);
+            return;
+        }
+        for (long dx = -w; dx <= w; ++dx) {
+            row[0] = c[0] + dx;
+            const long cell = linearCell(row);
+            if (cell >= 0) {
+                scanRange(cellStart_[cell], cellStart_[cell + 1]);
+            }
+        }
+    };
+    std::array<long, Dim> row = c;
+    if constexpr (Dim == 2) {
+        for (long dy = -w; dy <= w; ++dy) {
+            row[1] = c[1] + dy;
+            scanRow(row);
+        }
+    } else {
+        for (long dz = -w; dz <= w; ++dz) {
+            for (long dy = -w; dy <= w; ++dy) {
+                row[1] = c[1] + dy;
+                row[2] = c[2] + dz;
+                scanRow(row);
+            }
+        }
+    }
+    return count;
 }
 
 template <int Dim>
 void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions) {
     build(positions);
     const std::size_t n = positions.size();
-    offsets_.resize(n + 1);
-    const int threads = omp_get_max_threads();
-    threadBuffers_.resize(static_cast<std::size_t>(threads));
-    threadFirst_.assign(static_cast<std::size_t>(threads) + 1, 0);
+    lists_.resize(n);
+    threadBuffers_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+    offsetScratch_.resize(threadBuffers_.size());
+    entries_ = 0;
 
-    // Each thread takes one contiguous block of particles into its own buffer; the blocks are
-    // then copied behind each other into the flat array.
-#pragma omp parallel num_threads(threads)
+    // Each thread fills its own buffer for one contiguous block of particles; the lists point
+    // into those buffers, so nothing is copied. Particles are visited in cell order.
+    std::size_t entries = 0;
+#pragma omp parallel reduction(+ : entries)
     {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const auto nt = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t first = n * t / nt;
         const std::size_t last = n * (t + 1) / nt;
-        auto& buffer = threadBuffers_[t];
-        buffer.clear();
-        for (std::size_t i = first; i < last; ++i) {
-            offsets_[i] = buffer.size();
-            forEachNeighbourOf(positions[i], positions, [&](std::size_t j) {
-                if (j != i) {
-                    buffer.push_back(static_cast<Index>(j));
-                }
-            });
+        auto& buffer = threadBuffers_[t]; // only grows; `count` entries are in use
+        std::vector<std::size_t>& offsets = offsetScratch_[t];
+        offsets.resize(last - first + 1);
+        std::size_t count = 0;
+        for (std::size_t s = first; s < last; ++s) {
+            const std::size_t i = sortedIndex_[s];
+            offsets[s - first] = count;
+            count = collectNeighbours(i, positions[i], buffer, count);
         }
-        threadFirst_[t + 1] = buffer.size();
-#pragma omp barrier
-#pragma omp single
-        {
-            for (std::size_t k = 0; k < nt; ++k) {
-                threadFirst_[k + 1] += threadFirst_[k];
-            }
-            neighbourIndex_.resize(threadFirst_[nt]);
-            offsets_[n] = threadFirst_[nt];
+        offsets[last - first] = count;
+        for (std::size_t s = first; s < last; ++s) {
+            lists_[sortedIndex_[s]] = {buffer.data() + offsets[s - first],
+                                       offsets[s + 1 - first] - offsets[s - first]};
         }
-        for (std::size_t i = first; i < last; ++i) {
-            offsets_[i] += threadFirst_[t];
-        }
-        std::copy(buffer.begin(), buffer.end(),
-                  neighbourIndex_.begin() + static_cast<std::ptrdiff_t>(threadFirst_[t]));
+        entries += count;
     }
+    entries_ = entries;
 }
 
 template <int Dim>
@@ -181,10 +243,12 @@ std::size_t NeighbourSearch<Dim>::memoryBytes() const {
     std::size_t bytes = cellOfParticle_.capacity() * sizeof(long) +
                         cellStart_.capacity() * sizeof(std::size_t) +
                         sortedIndex_.capacity() * sizeof(std::size_t) +
-                        offsets_.capacity() * sizeof(std::size_t) +
-                        neighbourIndex_.capacity() * sizeof(Index);
+                        sortedPosition_.capacity() * sizeof(Vec) + lists_.capacity() * sizeof(List);
     for (const auto& b : threadBuffers_) {
         bytes += b.capacity() * sizeof(Index);
+    }
+    for (const auto& o : offsetScratch_) {
+        bytes += o.capacity() * sizeof(std::size_t);
     }
     return bytes;
 }

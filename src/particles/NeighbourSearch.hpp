@@ -2,14 +2,17 @@
 // NeighbourSearch: cell-linked list and compressed neighbour lists, OpenMP-parallel, with optional
 // periodic directions.
 //
-// build() bins the particles into cubic cells of at least the search radius (a counting sort,
-// so cellOrder() is the permutation that puts particles in cell order); findNeighbours() then
+// build() bins the particles into cells of at least half the search radius (a counting sort,
+// so cellOrder() is the permutation that puts particles in cell order), so that a stencil of
+// 5^d cells holds 58 % fewer candidates in 3D than 3^d cells of the full radius; rows of
+// cells along x are contiguous in cell order and are scanned as one range. findNeighbours() then
 // stores, for every particle i, the indices j != i with |r_i - r_j| < radius (minimum image
-// across periodic directions) in one flat array. Buffers only grow: a step with as many particles
-// and pairs as the last allocates nothing.
+// across periodic directions). Each thread keeps the lists of one block of particles in its own
+// buffer. Buffers only grow: a step with as many particles and pairs as the last allocates
+// nothing.
 //
 // Periodic directions need a period of at least 3 search radii (so that a particle meets at most
-// one image of another, and the 3^d cell stencil holds distinct cells).
+// one image of another, and the cell stencil holds distinct cells).
 
 #include <Eigen/Core>
 
@@ -34,6 +37,7 @@ class NeighbourSearch {
 public:
     using Vec = Eigen::Matrix<double, Dim, 1>;
     using Index = std::uint32_t;
+    static constexpr long cellsPerRadius = 2; ///< cell size = radius / cellsPerRadius
 
     /// @param radius  search radius [m]: the kernel's support radius
     /// @param domain  required when any direction is periodic
@@ -44,16 +48,20 @@ public:
     /// build(), then the neighbour lists of every particle.
     void findNeighbours(const std::vector<Vec>& positions);
 
-    /// Neighbours j of particle i (j != i, distance < radius), after findNeighbours().
+    /// Neighbours j of particle i (j != i, distance < radius), after findNeighbours(); valid
+    /// until the next findNeighbours().
     std::span<const Index> neighbours(std::size_t i) const {
-        return {neighbourIndex_.data() + offsets_[i], neighbourIndex_.data() + offsets_[i + 1]};
+        return {lists_[i].begin, lists_[i].count};
     }
     /// Total number of (i, j) entries: each pair counts twice.
-    std::size_t entryCount() const { return offsets_.empty() ? 0 : offsets_.back(); }
+    std::size_t entryCount() const { return entries_; }
 
     /// r_i - r_j, across periodic boundaries by the minimum image.
     Vec separation(const Vec& ri, const Vec& rj) const {
         Vec d = ri - rj;
+        if (!anyPeriodic_) {
+            return d;
+        }
         for (int k = 0; k < Dim; ++k) {
             if (periodic_[k]) {
                 d[k] -= period_[k] * std::nearbyint(d[k] * invPeriod_[k]);
@@ -77,10 +85,20 @@ public:
 private:
     std::array<long, Dim> cellCoordinates(const Vec& x) const;
     long linearCell(const std::array<long, Dim>& c) const;
+    /// Writes the neighbours of particle i into buffer[count ...], growing the buffer when
+    /// needed, and returns the new count.
+    std::size_t collectNeighbours(std::size_t i, const Vec& xi, std::vector<Index>& buffer,
+                                  std::size_t count) const;
+
+    struct List {
+        const Index* begin = nullptr;
+        std::size_t count = 0;
+    };
 
     double radius_;
     double radius2_;
     std::array<bool, Dim> periodic_{};
+    bool anyPeriodic_ = false;
     Vec period_ = Vec::Zero();
     Vec invPeriod_ = Vec::Zero();
     Vec origin_ = Vec::Zero();
@@ -91,10 +109,11 @@ private:
     std::vector<long> cellOfParticle_;
     std::vector<std::size_t> cellStart_;   ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
     std::vector<std::size_t> sortedIndex_;
-    std::vector<std::size_t> offsets_;     ///< neighbours of i: neighbourIndex_[offsets_[i] ..]
-    std::vector<Index> neighbourIndex_;
-    std::vector<std::vector<Index>> threadBuffers_;
-    std::vector<std::size_t> threadFirst_;
+    std::vector<Vec> sortedPosition_;      ///< positions in cell order, for contiguous reads
+    std::vector<List> lists_;              ///< neighbours of i, inside one thread's buffer
+    std::vector<std::vector<Index>> threadBuffers_; ///< each thread's block of lists
+    std::vector<std::vector<std::size_t>> offsetScratch_;
+    std::size_t entries_ = 0;
 };
 
 template <int Dim>
@@ -115,17 +134,18 @@ void NeighbourSearch<Dim>::forEachNeighbourOf(const Vec& point, const std::vecto
             }
         }
     };
+    constexpr long w = cellsPerRadius;
     if constexpr (Dim == 2) {
-        for (long dy = -1; dy <= 1; ++dy) {
-            for (long dx = -1; dx <= 1; ++dx) {
+        for (long dy = -w; dy <= w; ++dy) {
+            for (long dx = -w; dx <= w; ++dx) {
                 c = {centre[0] + dx, centre[1] + dy};
                 visitCell(c);
             }
         }
     } else {
-        for (long dz = -1; dz <= 1; ++dz) {
-            for (long dy = -1; dy <= 1; ++dy) {
-                for (long dx = -1; dx <= 1; ++dx) {
+        for (long dz = -w; dz <= w; ++dz) {
+            for (long dy = -w; dy <= w; ++dy) {
+                for (long dx = -w; dx <= w; ++dx) {
                     c = {centre[0] + dx, centre[1] + dy, centre[2] + dz};
                     visitCell(c);
                 }
