@@ -37,7 +37,8 @@ double seconds(Clock::time_point a, Clock::time_point b) {
 void run(std::size_t target) {
     const double dx = 0.01;
     const double radius = 2.0 * 1.3 * dx;
-    const auto side = static_cast<std::size_t>(std::llround(std::cbrt(static_cast<double>(target))));
+    const auto side =
+        static_cast<std::size_t>(std::llround(std::cbrt(static_cast<double>(target))));
     std::mt19937_64 rng(7);
     std::uniform_real_distribution<double> jitter(-0.1 * dx, 0.1 * dx);
     std::vector<Vec> x;
@@ -72,14 +73,15 @@ void run(std::size_t target) {
     const double pairs = 0.5 * static_cast<double>(search.entryCount());
     std::printf("%9zu particles  %d threads  %.1f neighbours/particle\n", x.size(),
                 omp_get_max_threads(), 2.0 * pairs / static_cast<double>(x.size()));
-    std::printf("  cell-list build      %8.2f ms   %8.1f builds/s\n", 1e3 * buildTime, 1.0 / buildTime);
-    std::printf("  build + lists        %8.2f ms   %8.1f builds/s   %.3g pairs/s   %.3g particles/s\n",
-                1e3 * listTime, 1.0 / listTime, pairs / listTime,
-                static_cast<double>(x.size()) / listTime);
-    std::printf("  search memory        %8.1f MiB  (%.0f bytes/particle); peak RSS so far %.1f MiB\n",
-                static_cast<double>(search.memoryBytes()) / (1024.0 * 1024.0),
-                static_cast<double>(search.memoryBytes()) / static_cast<double>(x.size()),
-                peakMemoryMiB());
+    std::printf("  cell-list build      %8.2f ms   %8.1f builds/s\n", 1e3 * buildTime,
+                1.0 / buildTime);
+    std::printf(
+        "  build + lists        %8.2f ms   %8.1f builds/s   %.3g pairs/s   %.3g particles/s\n",
+        1e3 * listTime, 1.0 / listTime, pairs / listTime, static_cast<double>(x.size()) / listTime);
+    std::printf(
+        "  search memory        %8.1f MiB  (%.0f bytes/particle); peak RSS so far %.1f MiB\n",
+        static_cast<double>(search.memoryBytes()) / (1024.0 * 1024.0),
+        static_cast<double>(search.memoryBytes()) / static_cast<double>(x.size()), peakMemoryMiB());
 }
 
 } // namespace

@@ -18,8 +18,8 @@ int runApplication(const std::string& name, const std::string& purpose, int argc
             std::cout << "Usage: " << name << " [-case <dir>]\n\n" << purpose << "\n";
             return 0;
         } else {
-            std::cerr << "Error: " << name << ": unknown argument '" << a
-                      << "' (usage: " << name << " [-case <dir>])\n";
+            std::cerr << "Error: " << name << ": unknown argument '" << a << "' (usage: " << name
+                      << " [-case <dir>])\n";
             return 1;
         }
     }

@@ -154,7 +154,9 @@ std::string Dictionary::keyPath(const std::string& key) const {
     return path_.empty() ? key : path_ + "." + key;
 }
 
-bool Dictionary::has(const std::string& key) const { return node_[key].IsDefined(); }
+bool Dictionary::has(const std::string& key) const {
+    return node_[key].IsDefined();
+}
 
 std::vector<std::string> Dictionary::keys() const {
     std::vector<std::string> out;
@@ -164,10 +166,13 @@ std::vector<std::string> Dictionary::keys() const {
     return out;
 }
 
-std::string Dictionary::found(const std::string& key) const { return describe(node_[key]); }
+std::string Dictionary::found(const std::string& key) const {
+    return describe(node_[key]);
+}
 
 void Dictionary::fail(const std::string& key, const std::string& expected) const {
-    throw InputError(file_, line(key), keyPath(key), "expected " + expected + ", found " + found(key));
+    throw InputError(file_, line(key), keyPath(key),
+                     "expected " + expected + ", found " + found(key));
 }
 
 void Dictionary::failWith(const std::string& key, const std::string& message) const {
@@ -246,9 +251,8 @@ std::string Dictionary::getChoiceOr(const std::string& key, const std::vector<st
 
 Eigen::Vector3d Dictionary::getVector(const std::string& key, int dimensions) const {
     const YAML::Node value = required(key);
-    const std::string expected = dimensions == 2
-                                     ? "a 2D vector: 2 numbers, or 3 with the third 0"
-                                     : "a 3D vector: 3 numbers";
+    const std::string expected = dimensions == 2 ? "a 2D vector: 2 numbers, or 3 with the third 0"
+                                                 : "a 3D vector: 3 numbers";
     if (!value.IsSequence()) {
         fail(key, expected);
     }
@@ -291,8 +295,9 @@ std::vector<std::string> Dictionary::getStringList(const std::string& key) const
     return out;
 }
 
-std::vector<std::string> Dictionary::getStringListOr(const std::string& key,
-                                                     const std::vector<std::string>& fallback) const {
+std::vector<std::string>
+Dictionary::getStringListOr(const std::string& key,
+                            const std::vector<std::string>& fallback) const {
     return has(key) ? getStringList(key) : fallback;
 }
 
@@ -329,7 +334,8 @@ std::vector<Dictionary> Dictionary::dictList(const std::string& key) const {
     return out;
 }
 
-std::vector<std::string> Dictionary::unknownKeyWarnings(const std::vector<std::string>& known) const {
+std::vector<std::string>
+Dictionary::unknownKeyWarnings(const std::vector<std::string>& known) const {
     std::vector<std::string> warnings;
     for (const auto& entry : node_) {
         const std::string key = entry.first.Scalar();

@@ -33,7 +33,8 @@ public:
     using Factory = std::function<std::unique_ptr<Base>(Args...)>;
 
     /// @param what  what the names name, for messages ("shape", "viscosity model")
-    explicit Registry(std::string what) : what_(std::move(what)) {}
+    explicit Registry(std::string what)
+        : what_(std::move(what)) {}
 
     void add(const std::string& name, Factory factory) {
         if (!factories_.emplace(name, std::move(factory)).second) {

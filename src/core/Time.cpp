@@ -8,7 +8,9 @@
 
 namespace sluice::core {
 
-std::string timeName(double t) { return formatNumber(t); }
+std::string timeName(double t) {
+    return formatNumber(t);
+}
 
 std::vector<TimeDirectory> timeDirectories(const std::filesystem::path& caseDir) {
     std::vector<TimeDirectory> out;

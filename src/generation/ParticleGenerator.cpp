@@ -29,16 +29,16 @@ std::string shapeKey(const core::Dictionary& region, const std::string& name) {
     }
     if (found.empty()) {
         if (!unknown.empty()) {
-            region.failWith(unknown.front(), "region '" + name + "': " +
-                                                 shapes.unknownNameMessage(unknown.front()));
+            region.failWith(unknown.front(),
+                            "region '" + name + "': " + shapes.unknownNameMessage(unknown.front()));
         }
         throw core::InputError(region.file(), region.line(), region.path(),
                                "region '" + name + "' has no shape; give one of " +
                                    core::joinNames(shapes.names()));
     }
     if (found.size() > 1) {
-        region.failWith(found[1], "region '" + name + "' has two shapes, '" + found[0] +
-                                      "' and '" + found[1] + "'; give one per region");
+        region.failWith(found[1], "region '" + name + "' has two shapes, '" + found[0] + "' and '" +
+                                      found[1] + "'; give one per region");
     }
     std::vector<std::string> known = regionKeys;
     known.push_back(found.front());
@@ -81,22 +81,28 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
 
     for (const auto& region : regions) {
         const std::string name = region.get<std::string>("name");
-        const std::string kindName = region.getChoiceOr("kind", {"fluid", "wall", "movingWall"}, "fluid");
+        const std::string kindName =
+            region.getChoiceOr("kind", {"fluid", "wall", "movingWall"}, "fluid");
         const auto kind = kindName == "fluid"  ? particles::Kind::fluid
                           : kindName == "wall" ? particles::Kind::wall
                                                : particles::Kind::movingWall;
-        const Eigen::Vector3d velocity = region.getVectorOr("velocity", Dim, Eigen::Vector3d::Zero());
+        const Eigen::Vector3d velocity =
+            region.getVectorOr("velocity", Dim, Eigen::Vector3d::Zero());
         const bool hydrostatic = region.getOr<bool>("hydrostatic", false);
         if (hydrostatic && kind != particles::Kind::fluid) {
-            region.failWith("hydrostatic", "hydrostatic applies to fluid regions; region '" +
-                                               name + "' is of kind " + kindName);
+            region.failWith("hydrostatic", "hydrostatic applies to fluid regions; region '" + name +
+                                               "' is of kind " + kindName);
         }
         const std::string shapeName = shapeKey(region, name);
         const auto shape = shapeRegistry().create(shapeName, region.subDict(shapeName), Dim, dx);
 
         const Eigen::AlignedBox3d b = shape->bounds();
-        const auto first = [dx](double lo) { return static_cast<long>(std::floor(lo / dx - 0.5)) - 1; };
-        const auto last = [dx](double hi) { return static_cast<long>(std::ceil(hi / dx - 0.5)) + 1; };
+        const auto first = [dx](double lo) {
+            return static_cast<long>(std::floor(lo / dx - 0.5)) - 1;
+        };
+        const auto last = [dx](double hi) {
+            return static_cast<long>(std::ceil(hi / dx - 0.5)) + 1;
+        };
         const long kFirst = Dim == 3 ? first(b.min().z()) : 0;
         const long kLast = Dim == 3 ? last(b.max().z()) : 0;
         const long range = (last(b.max().x()) - first(b.min().x())) *
@@ -104,7 +110,8 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
         if (range > 500'000'000L) {
             region.failWith(shapeName, "region '" + name + "' spans " + std::to_string(range) +
                                            " lattice sites at particleSpacing " +
-                                           core::formatNumber(dx) + "; check its size and the spacing");
+                                           core::formatNumber(dx) +
+                                           "; check its size and the spacing");
         }
 
         PendingRegion p{{name, kind, 0}, set.size(), hydrostatic};
@@ -116,8 +123,8 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
                     if (!shape->contains(site) || !taken.insert(siteKey(i, j, k)).second) {
                         continue;
                     }
-                    set.add(site.template head<Dim>(), velocity.template head<Dim>(),
-                            fluid.density, 0.0, mass, kind, static_cast<std::int64_t>(set.size()));
+                    set.add(site.template head<Dim>(), velocity.template head<Dim>(), fluid.density,
+                            0.0, mass, kind, static_cast<std::int64_t>(set.size()));
                 }
             }
         }
@@ -125,7 +132,8 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
         if (p.summary.count == 0) {
             region.failWith(shapeName, "region '" + name +
                                            "' fills no particle: its shape holds no lattice site "
-                                           "(spacing " + core::formatNumber(dx) +
+                                           "(spacing " +
+                                           core::formatNumber(dx) +
                                            ") that an earlier region has not taken");
         }
         pending.push_back(p);

@@ -40,7 +40,7 @@ template <int Dim>
 struct GeneratedParticles {
     particles::ParticleSet<Dim> particles;
     std::vector<RegionSummary> regions;
-    double particleSpacing = 0.0;                ///< dx [m]
+    double particleSpacing = 0.0;                   ///< dx [m]
     std::optional<io::SoundSpeedChoice> soundSpeed; ///< set when a hydrostatic region needed c0
 };
 

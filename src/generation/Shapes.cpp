@@ -9,7 +9,9 @@ namespace sluice::generation {
 namespace {
 template <class S>
 ShapeRegistry::Factory factory() {
-    return [](const core::Dictionary& d, int dim, double dx) { return std::make_unique<S>(d, dim, dx); };
+    return [](const core::Dictionary& d, int dim, double dx) {
+        return std::make_unique<S>(d, dim, dx);
+    };
 }
 } // namespace
 
@@ -42,8 +44,9 @@ void requireDimensions(const core::Dictionary& dict, int dimensions, int needed,
                        const std::string& shape, const std::string& alternative) {
     if (dimensions != needed) {
         throw core::InputError(dict.file(), dict.line(), dict.path(),
-                               shape + " is a " + std::to_string(needed) + "D shape and this is a " +
-                                   std::to_string(dimensions) + "D case; use " + alternative);
+                               shape + " is a " + std::to_string(needed) +
+                                   "D shape and this is a " + std::to_string(dimensions) +
+                                   "D case; use " + alternative);
     }
 }
 

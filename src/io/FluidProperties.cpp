@@ -16,9 +16,11 @@ FluidProperties readFluidProperties(const std::filesystem::path& file, int dimen
     fluid.file = file.string();
     fluid.density = dict.get<double>("density", core::positive<double>());
     if (dict.has("dynamicViscosity") && dict.has("kinematicViscosity")) {
-        dict.failWith("kinematicViscosity",
-                      "give either dynamicViscosity or kinematicViscosity, not both (dynamicViscosity "
-                      "is on line " + std::to_string(dict.line("dynamicViscosity")) + ")");
+        dict.failWith(
+            "kinematicViscosity",
+            "give either dynamicViscosity or kinematicViscosity, not both (dynamicViscosity "
+            "is on line " +
+                std::to_string(dict.line("dynamicViscosity")) + ")");
     }
     if (dict.has("kinematicViscosity")) {
         fluid.kinematicViscosity =
@@ -55,7 +57,8 @@ SoundSpeedChoice autoSoundSpeed(const FluidProperties& fluid, double fluidHeight
             ? "10 sqrt(2 |g| H) with |g| = " + core::formatNumber(g) +
                   " m/s^2 and fluid height H = " + core::formatNumber(fluidHeight) + " m"
             : "10 U with U = " + core::formatNumber(u) + " m/s (" +
-                  (fluid.referenceVelocity ? "referenceVelocity" : "the largest initial speed") + ")";
+                  (fluid.referenceVelocity ? "referenceVelocity" : "the largest initial speed") +
+                  ")";
     return {c0, reason};
 }
 

@@ -132,7 +132,8 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     writer->SetCompressorTypeToZLib();
     writer->SetHeaderTypeToUInt64();
     if (writer->Write() != 1 || !messages.text().empty()) {
-        throw std::runtime_error("cannot write " + file.string() + ": " + firstLine(messages.text()));
+        throw std::runtime_error("cannot write " + file.string() + ": " +
+                                 firstLine(messages.text()));
     }
 }
 
@@ -260,7 +261,8 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
     }
 
     vtkFieldData* fd = poly->GetFieldData();
-    if (vtkDataArray* t = fd ? fd->GetArray("TimeValue") : nullptr; t && t->GetNumberOfTuples() > 0) {
+    if (vtkDataArray* t = fd ? fd->GetArray("TimeValue") : nullptr;
+        t && t->GetNumberOfTuples() > 0) {
         out.time = t->GetComponent(0, 0);
     }
     if (vtkDataArray* s = fd ? fd->GetArray("particleSpacing") : nullptr;

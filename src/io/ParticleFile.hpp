@@ -30,7 +30,8 @@ struct ParticleFile {
 /// Writes `file` (the caller makes it appear atomically; see TimeDirectories).
 template <int Dim>
 void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
-                       double time, double particleSpacing, const std::vector<ExtraArray>& extra = {});
+                       double time, double particleSpacing,
+                       const std::vector<ExtraArray>& extra = {});
 
 /// Reads and checks `file`: every contract array with its component count, finite values,
 /// positive mass and density, kind in {0, 1, 2}, unique ids, and z = 0 in 2D. Problems are

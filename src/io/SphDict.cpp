@@ -66,10 +66,10 @@ SphDict readSphDict(const std::filesystem::path& file) {
     s.kernel.smoothingLengthRatio = kernel.getOr<double>(
         "smoothingLengthRatio", s.kernel.smoothingLengthRatio, core::positive<double>());
     if (s.kernel.smoothingLengthRatio < 1.0 || s.kernel.smoothingLengthRatio > 2.5) {
-        core::warning(s.file + ":" + std::to_string(kernel.line("smoothingLengthRatio")) +
-                      ": kernel.smoothingLengthRatio = " +
-                      core::formatNumber(s.kernel.smoothingLengthRatio) +
-                      " is outside the usual 1 to 2.5");
+        core::warning(
+            s.file + ":" + std::to_string(kernel.line("smoothingLengthRatio")) +
+            ": kernel.smoothingLengthRatio = " + core::formatNumber(s.kernel.smoothingLengthRatio) +
+            " is outside the usual 1 to 2.5");
     }
 
     const auto eos = dict.subDictOrEmpty("equationOfState");
@@ -91,7 +91,8 @@ SphDict readSphDict(const std::filesystem::path& file) {
         "stabilityNegativeFactor", tc.stabilityNegativeFactor, core::nonNegative<double>());
 
     const auto visc = dict.subDictOrEmpty("viscosity");
-    visc.warnUnknownKeys({"model", "minimumDistanceFactor", "clearyFactor", "solution", "implicit"});
+    visc.warnUnknownKeys(
+        {"model", "minimumDistanceFactor", "clearyFactor", "solution", "implicit"});
     auto& v = s.viscosity;
     v.model = visc.getChoiceOr("model", {"morris", "cleary", "none"}, v.model);
     v.minimumDistanceFactor = visc.getOr<double>("minimumDistanceFactor", v.minimumDistanceFactor,
@@ -133,7 +134,8 @@ SphDict readSphDict(const std::filesystem::path& file) {
     auto& t = s.time;
     t.startFrom = time.getChoiceOr("startFrom", {"startTime", "latestTime"}, t.startFrom);
     t.endTime = time.get<double>("endTime", core::positive<double>());
-    t.writeInterval = time.getOr<double>("writeInterval", t.writeInterval, core::positive<double>());
+    t.writeInterval =
+        time.getOr<double>("writeInterval", t.writeInterval, core::positive<double>());
     t.courantNumber =
         time.getOr<double>("courantNumber", t.courantNumber, core::inHalfOpenRange(0.0, 1.0));
     t.maxDeltaT = time.getOr<double>("maxDeltaT", t.maxDeltaT, core::positive<double>());

@@ -22,32 +22,32 @@ struct DomainSettings {
 
 struct SphDict {
     std::string file;
-    std::string solver = "wcsph";               ///< wcsph | iisph
+    std::string solver = "wcsph"; ///< wcsph | iisph
     int dimensions = 2;
-    std::optional<double> particleSpacing;      ///< [m]; else from 0/particles.vtp
+    std::optional<double> particleSpacing; ///< [m]; else from 0/particles.vtp
     std::optional<DomainSettings> domain;
 
     struct Kernel {
         std::string type = "wendlandC2";
-        double smoothingLengthRatio = 1.3;      ///< h / dx
+        double smoothingLengthRatio = 1.3; ///< h / dx
     } kernel;
 
     struct EquationOfState {
-        double pressureDegree = 7.0;            ///< gamma
-        double backgroundPressure = 0.0;        ///< p_bg [Pa]
+        double pressureDegree = 7.0;     ///< gamma
+        double backgroundPressure = 0.0; ///< p_bg [Pa]
     } equationOfState;
 
     struct TensileCorrection {
-        double stabilityDegree = 4.0;           ///< n
-        double stabilityPositiveFactor = 0.0;   ///< K_pos
-        double stabilityNegativeFactor = 0.0;   ///< K_neg
+        double stabilityDegree = 4.0;         ///< n
+        double stabilityPositiveFactor = 0.0; ///< K_pos
+        double stabilityNegativeFactor = 0.0; ///< K_neg
     } tensileCorrection;
 
     struct Viscosity {
-        std::string model = "morris";           ///< morris | cleary | none
-        double minimumDistanceFactor = 0.01;    ///< eta^2 = factor dx^2 (Eq. 3-21)
-        double clearyFactor = 4.963;            ///< xi (Eq. 3-20)
-        std::string solution = "explicit";      ///< explicit | implicit
+        std::string model = "morris";        ///< morris | cleary | none
+        double minimumDistanceFactor = 0.01; ///< eta^2 = factor dx^2 (Eq. 3-21)
+        double clearyFactor = 4.963;         ///< xi (Eq. 3-20)
+        std::string solution = "explicit";   ///< explicit | implicit
         double implicitTolerance = 1.0e-6;
         int implicitMaxIterations = 200;
     } viscosity;
@@ -59,20 +59,20 @@ struct SphDict {
         int maxIterations = 100;
     } pressureSolver;
 
-    std::optional<std::string> boundaryType;    ///< empty: the solver's default
+    std::optional<std::string> boundaryType; ///< empty: the solver's default
     int boundaryLine = 0;
 
     struct Time {
-        std::string startFrom = "startTime";    ///< startTime | latestTime
-        double endTime = 1.0;                   ///< [s]
-        double writeInterval = 0.05;            ///< [s]
+        std::string startFrom = "startTime"; ///< startTime | latestTime
+        double endTime = 1.0;                ///< [s]
+        double writeInterval = 0.05;         ///< [s]
         double courantNumber = 0.25;
-        double maxDeltaT = 1.0e-3;              ///< [s]
-        std::optional<double> fixedDeltaT;      ///< [s]
+        double maxDeltaT = 1.0e-3;         ///< [s]
+        std::optional<double> fixedDeltaT; ///< [s]
     } time;
 
     struct Integrator {
-        std::string type = "leapfrog";          ///< leapfrog | symplecticEuler | arkode
+        std::string type = "leapfrog"; ///< leapfrog | symplecticEuler | arkode
         std::string arkodeMethod = "ARKODE_HEUN_EULER_2_1_2";
         bool arkodeAdaptive = false;
         double relativeTolerance = 1.0e-4;

@@ -24,10 +24,14 @@ std::string caseName(const fs::path& caseDir) {
     return name.empty() ? std::string("case") : name;
 }
 
-fs::path pvdPath(const fs::path& caseDir) { return caseDir / (caseName(caseDir) + ".pvd"); }
+fs::path pvdPath(const fs::path& caseDir) {
+    return caseDir / (caseName(caseDir) + ".pvd");
+}
 
 namespace {
-std::string uniqueSuffix() { return ".tmp-" + std::to_string(::getpid()); }
+std::string uniqueSuffix() {
+    return ".tmp-" + std::to_string(::getpid());
+}
 } // namespace
 
 template <int Dim>

@@ -33,8 +33,8 @@ public:
         , alpha_(Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h)
                           : 1.0 / (std::numbers::pi * h * h * h)) {}
 
-    double h() const { return h_; }                               ///< smoothing length [m]
-    double supportRadius() const { return supportFactor * h_; }   ///< [m]
+    double h() const { return h_; }                             ///< smoothing length [m]
+    double supportRadius() const { return supportFactor * h_; } ///< [m]
 
     /// W(r) [m^-d]
     double W(double r) const {

@@ -19,7 +19,9 @@ namespace sluice::kernels {
 enum class KernelType { cubicSpline, wendlandC2, quinticSpline };
 
 /// The names a user may write under kernel.type, in the order of KernelType.
-inline std::vector<std::string> kernelNames() { return {"cubicSpline", "wendlandC2", "quinticSpline"}; }
+inline std::vector<std::string> kernelNames() {
+    return {"cubicSpline", "wendlandC2", "quinticSpline"};
+}
 
 /// Throws std::invalid_argument for an unknown name (callers use Dictionary::getChoice first).
 inline KernelType kernelTypeFromName(const std::string& name) {
@@ -38,7 +40,8 @@ inline double supportFactor(KernelType type) {
                                              : CubicSpline<2>::supportFactor;
 }
 
-/// Calls f(kernel) with the kernel object of `type` in `dimensions` (2 or 3) and smoothing length h.
+/// Calls f(kernel) with the kernel object of `type` in `dimensions` (2 or 3) and smoothing length
+/// h.
 template <class F>
 decltype(auto) visitKernel(KernelType type, int dimensions, double h, F&& f) {
     const auto inDimension = [&]<int Dim>() -> decltype(auto) {

@@ -32,8 +32,8 @@ public:
         , alpha_(Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
                           : 21.0 / (16.0 * std::numbers::pi * h * h * h)) {}
 
-    double h() const { return h_; }                               ///< smoothing length [m]
-    double supportRadius() const { return supportFactor * h_; }   ///< [m]
+    double h() const { return h_; }                             ///< smoothing length [m]
+    double supportRadius() const { return supportFactor * h_; } ///< [m]
 
     /// W(r) [m^-d]
     double W(double r) const {

@@ -95,7 +95,8 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
             origin_[k] = lo[k];
             const double extent = (hi[k] - lo[k]) * invCellSize_[k];
             if (extent > 1e8) {
-                throw std::runtime_error("NeighbourSearch: particles spread over more than 1e8 cells");
+                throw std::runtime_error(
+                    "NeighbourSearch: particles spread over more than 1e8 cells");
             }
             cells_[k] = static_cast<long>(extent) + 1;
         }

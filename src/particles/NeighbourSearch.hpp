@@ -107,10 +107,10 @@ private:
     std::array<long, Dim> cells_{};
 
     std::vector<long> cellOfParticle_;
-    std::vector<std::size_t> cellStart_;   ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
+    std::vector<std::size_t> cellStart_; ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
     std::vector<std::size_t> sortedIndex_;
-    std::vector<Vec> sortedPosition_;      ///< positions in cell order, for contiguous reads
-    std::vector<List> lists_;              ///< neighbours of i, inside one thread's buffer
+    std::vector<Vec> sortedPosition_; ///< positions in cell order, for contiguous reads
+    std::vector<List> lists_;         ///< neighbours of i, inside one thread's buffer
     std::vector<std::vector<Index>> threadBuffers_; ///< each thread's block of lists
     std::vector<std::vector<std::size_t>> offsetScratch_;
     std::size_t entries_ = 0;

@@ -22,13 +22,13 @@ public:
     using Vec = Eigen::Matrix<double, Dim, 1>;
     static constexpr int dimensions = Dim;
 
-    std::vector<Vec> position;          ///< [m]
-    std::vector<Vec> velocity;          ///< [m/s]
-    std::vector<double> density;        ///< [kg/m^3]
-    std::vector<double> pressure;       ///< gauge pressure [Pa]
-    std::vector<double> mass;           ///< [kg]
-    std::vector<std::int32_t> kind;     ///< Kind as an integer (the file's Int32 array)
-    std::vector<std::int64_t> id;       ///< unique and stable over a run
+    std::vector<Vec> position;      ///< [m]
+    std::vector<Vec> velocity;      ///< [m/s]
+    std::vector<double> density;    ///< [kg/m^3]
+    std::vector<double> pressure;   ///< gauge pressure [Pa]
+    std::vector<double> mass;       ///< [kg]
+    std::vector<std::int32_t> kind; ///< Kind as an integer (the file's Int32 array)
+    std::vector<std::int64_t> id;   ///< unique and stable over a run
 
     std::size_t size() const { return position.size(); }
     bool empty() const { return position.empty(); }

@@ -23,7 +23,8 @@ void checkParticles(const std::filesystem::path& file, const io::SphDict& sph,
     const auto data = io::readParticleFile<Dim>(file);
     const auto& set = data.particles;
     std::array<std::size_t, 3> count{};
-    Eigen::Matrix<double, Dim, 1> lo = Eigen::Matrix<double, Dim, 1>::Constant(std::numeric_limits<double>::max());
+    Eigen::Matrix<double, Dim, 1> lo =
+        Eigen::Matrix<double, Dim, 1>::Constant(std::numeric_limits<double>::max());
     Eigen::Matrix<double, Dim, 1> hi = -lo;
     double fluidLow = std::numeric_limits<double>::max();
     double fluidHigh = std::numeric_limits<double>::lowest();
@@ -42,7 +43,8 @@ void checkParticles(const std::filesystem::path& file, const io::SphDict& sph,
             maxSpeed = std::max(maxSpeed, set.velocity[i].norm());
         }
     }
-    const double dx = sph.particleSpacing ? *sph.particleSpacing : data.particleSpacing.value_or(0.0);
+    const double dx =
+        sph.particleSpacing ? *sph.particleSpacing : data.particleSpacing.value_or(0.0);
     if (!(dx > 0.0)) {
         throw core::InputError(sph.file, 0, "particleSpacing",
                                "the particles file " + file.string() +
@@ -63,7 +65,8 @@ void checkParticles(const std::filesystem::path& file, const io::SphDict& sph,
     }
     core::info(box + ") m");
     core::info("  particleSpacing " + core::formatNumber(dx) + " m, h " + core::formatNumber(h) +
-               " m, kernel " + sph.kernel.type + " with support " + core::formatNumber(support) + " m");
+               " m, kernel " + sph.kernel.type + " with support " + core::formatNumber(support) +
+               " m");
     if (fluid.soundSpeed) {
         core::info("  soundSpeed " + core::formatNumber(*fluid.soundSpeed) + " m/s");
     } else if (count[0] > 0) {
@@ -79,8 +82,8 @@ int main(int argc, char** argv) {
         "checkCase", "Reads and checks constant/fluidProperties, system/sphDict and the particles.",
         argc, argv, [](const core::Arguments& args) {
             const auto sph = io::readSphDict(args.caseDir / "system" / "sphDict");
-            const auto fluid =
-                io::readFluidProperties(args.caseDir / "constant" / "fluidProperties", sph.dimensions);
+            const auto fluid = io::readFluidProperties(
+                args.caseDir / "constant" / "fluidProperties", sph.dimensions);
             core::info("sphDict: solver " + sph.solver + ", " + std::to_string(sph.dimensions) +
                        "D, endTime " + core::formatNumber(sph.time.endTime) + " s, writeInterval " +
                        core::formatNumber(sph.time.writeInterval) + " s");

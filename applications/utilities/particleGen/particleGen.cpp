@@ -23,8 +23,8 @@ void generate(const core::Arguments& args, const core::Dictionary& particleDict,
         core::info("  soundSpeed auto: c0 = " + core::formatNumber(result.soundSpeed->value) +
                    " m/s (" + result.soundSpeed->reason + ") for the hydrostatic density");
     }
-    const auto dir = io::writeTimeDirectory<Dim>(args.caseDir, 0.0, result.particles,
-                                                 result.particleSpacing);
+    const auto dir =
+        io::writeTimeDirectory<Dim>(args.caseDir, 0.0, result.particles, result.particleSpacing);
     core::info("Wrote " + std::to_string(result.particles.size()) + " particles to " +
                (dir / "particles.vtp").string() + " and " + io::pvdPath(args.caseDir).string());
 }
@@ -43,9 +43,9 @@ int main(int argc, char** argv) {
             if (std::filesystem::exists(sphDictFile)) {
                 const auto sph = io::readSphDict(sphDictFile);
                 if (sph.dimensions != dim) {
-                    particleDict.failWith("dimensions", "expected " + std::to_string(sph.dimensions) +
-                                                            " as in " + sph.file + ", found " +
-                                                            std::to_string(dim));
+                    particleDict.failWith("dimensions",
+                                          "expected " + std::to_string(sph.dimensions) + " as in " +
+                                              sph.file + ", found " + std::to_string(dim));
                 }
                 eos = sph.equationOfState;
             }

@@ -68,9 +68,11 @@ TEST(Dictionary, VectorsIn2DAnd3D) {
 TEST(Dictionary, ErrorsNameFileLineKeyExpectedAndFound) {
     const auto d = Dictionary::fromString(sphDict, "system/sphDict");
     const auto time = d.subDict("time");
-    const auto e = expectInputError([&] { time.get<double>("writeInterval", core::positive<double>()); });
-    EXPECT_STREQ(e.what(), "system/sphDict:4: key 'time.writeInterval': expected a positive number, "
-                           "found '-0.1'");
+    const auto e =
+        expectInputError([&] { time.get<double>("writeInterval", core::positive<double>()); });
+    EXPECT_STREQ(e.what(),
+                 "system/sphDict:4: key 'time.writeInterval': expected a positive number, "
+                 "found '-0.1'");
     const auto notNumber = expectInputError([&] { time.get<double>("courantNumber"); });
     EXPECT_EQ(notNumber.line(), 5);
     EXPECT_NE(std::string(notNumber.what()).find("found 'high'"), std::string::npos);
@@ -88,28 +90,33 @@ TEST(Dictionary, ErrorsNameFileLineKeyExpectedAndFound) {
 
 TEST(Dictionary, UnknownChoiceListsValidNamesAndSuggests) {
     const auto d = Dictionary::fromString("type: wendlandc2\n", "f");
-    const auto e = expectInputError(
-        [&] { d.getChoice("type", {"cubicSpline", "wendlandC2", "quinticSpline"}); });
+    const auto e = expectInputError([&] {
+        d.getChoice("type", {"cubicSpline", "wendlandC2", "quinticSpline"});
+    });
     const std::string what = e.what();
     EXPECT_NE(what.find("cubicSpline, wendlandC2, quinticSpline"), std::string::npos) << what;
     EXPECT_NE(what.find("did you mean 'wendlandC2'"), std::string::npos) << what;
 }
 
 TEST(Dictionary, UnknownKeysWarnWithSuggestion) {
-    const auto d = Dictionary::fromString("endTim: 1\nwriteInterval: 0.1\nzzz: 3\n", "system/sphDict");
+    const auto d =
+        Dictionary::fromString("endTim: 1\nwriteInterval: 0.1\nzzz: 3\n", "system/sphDict");
     const auto w = d.subDictOrEmpty("x").unknownKeyWarnings({});
     EXPECT_TRUE(w.empty());
     const auto warnings = d.unknownKeyWarnings({"endTime", "writeInterval"});
     ASSERT_EQ(warnings.size(), 2u);
-    EXPECT_EQ(warnings[0], "system/sphDict:1: unknown key 'endTim' is ignored (did you mean 'endTime'?)");
+    EXPECT_EQ(warnings[0],
+              "system/sphDict:1: unknown key 'endTim' is ignored (did you mean 'endTime'?)");
     EXPECT_EQ(warnings[1], "system/sphDict:3: unknown key 'zzz' is ignored");
 }
 
 TEST(Dictionary, SyntaxErrorsAndFilesNameTheLine) {
-    const auto e = expectInputError([] { Dictionary::fromString("a: 1\nb: [1, 2\nc: 3\n", "sphDict"); });
+    const auto e =
+        expectInputError([] { Dictionary::fromString("a: 1\nb: [1, 2\nc: 3\n", "sphDict"); });
     EXPECT_GE(e.line(), 2);
     EXPECT_NE(std::string(e.what()).find("YAML syntax error"), std::string::npos);
-    const auto dup = expectInputError([] { Dictionary::fromString("a: 1\nb: 2\na: 3\n", "sphDict"); });
+    const auto dup =
+        expectInputError([] { Dictionary::fromString("a: 1\nb: 2\na: 3\n", "sphDict"); });
     EXPECT_EQ(dup.line(), 3);
     const auto list = expectInputError([] { Dictionary::fromString("- 1\n- 2\n", "sphDict"); });
     EXPECT_NE(std::string(list.what()).find("dictionary"), std::string::npos);
@@ -119,7 +126,8 @@ TEST(Dictionary, SyntaxErrorsAndFilesNameTheLine) {
     const auto file = std::filesystem::temp_directory_path() / "sluice_test_dict.yaml";
     std::ofstream(file) << "dimensions: 3\nparticleSpacing: 0\n";
     const auto d = Dictionary::fromFile(file);
-    const auto zero = expectInputError([&] { d.get<double>("particleSpacing", core::positive<double>()); });
+    const auto zero =
+        expectInputError([&] { d.get<double>("particleSpacing", core::positive<double>()); });
     EXPECT_EQ(zero.file(), file.string());
     EXPECT_EQ(zero.line(), 2);
     std::filesystem::remove(file);

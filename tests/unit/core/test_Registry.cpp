@@ -11,12 +11,14 @@ struct Model {
     virtual double value() const = 0;
 };
 struct Morris : Model {
-    explicit Morris(double f) : f_(f) {}
+    explicit Morris(double f)
+        : f_(f) {}
     double value() const override { return f_; }
     double f_;
 };
 struct Cleary : Model {
-    explicit Cleary(double f) : f_(f) {}
+    explicit Cleary(double f)
+        : f_(f) {}
     double value() const override { return 2 * f_; }
     double f_;
 };

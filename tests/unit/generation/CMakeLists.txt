@@ -1,1 +1,2 @@
 sluice_unit_test(generation test_ParticleGenerator.cpp)
+target_compile_definitions(test_generation PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -73,7 +73,8 @@ regions:
     EXPECT_EQ(g.regions[2].count, 1600u - 100u - g.regions[1].count);
     std::set<std::pair<long, long>> sites;
     for (const auto& x : g.particles.position) {
-        EXPECT_TRUE(sites.insert({std::lround(x[0] / 0.1 - 0.5), std::lround(x[1] / 0.1 - 0.5)}).second)
+        EXPECT_TRUE(
+            sites.insert({std::lround(x[0] / 0.1 - 0.5), std::lround(x[1] / 0.1 - 0.5)}).second)
             << "two particles on one site";
     }
     const std::size_t lid = g.particles.size() - 1;
@@ -90,8 +91,9 @@ regions:
 }
 
 TEST(ParticleGenerator, HydrostaticPressureIsRhoGDepthWithTaitDensity) {
-    const auto g = generate<2>("dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
-                               "  - {name: water, box: {min: [0, 0], max: [0.5, 0.8]}, hydrostatic: true}\n");
+    const auto g =
+        generate<2>("dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
+                    "  - {name: water, box: {min: [0, 0], max: [0.5, 0.8]}, hydrostatic: true}\n");
     const eos::TaitEquationOfState tait(1000.0, 50.0, 7.0);
     double worst = 0.0;
     for (std::size_t i = 0; i < g.particles.size(); ++i) {
@@ -106,19 +108,22 @@ TEST(ParticleGenerator, HydrostaticPressureIsRhoGDepthWithTaitDensity) {
     // soundSpeed: auto uses the column height 0.8 m.
     auto fluid = water();
     fluid.soundSpeed.reset();
-    const auto a = generate<2>("dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
-                               "  - {name: water, box: {min: [0, 0], max: [0.5, 0.8]}, hydrostatic: true}\n",
-                               fluid);
+    const auto a =
+        generate<2>("dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
+                    "  - {name: water, box: {min: [0, 0], max: [0.5, 0.8]}, hydrostatic: true}\n",
+                    fluid);
     ASSERT_TRUE(a.soundSpeed);
     EXPECT_NEAR(a.soundSpeed->value, 10.0 * std::sqrt(2.0 * 9.81 * 0.8), 1e-9);
     // Gravity along -z in 3D.
     fluid = water();
     fluid.gravity = {0.0, 0.0, -9.81};
-    const auto g3 = generate<3>("dimensions: 3\nparticleSpacing: 0.1\nregions:\n"
-                                "  - {name: w, box: {min: [0, 0, 0], max: [1, 1, 2]}, hydrostatic: true}\n",
-                                fluid);
+    const auto g3 =
+        generate<3>("dimensions: 3\nparticleSpacing: 0.1\nregions:\n"
+                    "  - {name: w, box: {min: [0, 0, 0], max: [1, 1, 2]}, hydrostatic: true}\n",
+                    fluid);
     for (std::size_t i = 0; i < g3.particles.size(); ++i) {
-        EXPECT_NEAR(g3.particles.pressure[i], 1000.0 * 9.81 * (2.0 - g3.particles.position[i][2]), 1e-9);
+        EXPECT_NEAR(g3.particles.pressure[i], 1000.0 * 9.81 * (2.0 - g3.particles.position[i][2]),
+                    1e-9);
     }
 }
 
@@ -128,10 +133,13 @@ TEST(ParticleGenerator, RoundShapesFillTheirVolume) {
     EXPECT_NEAR(static_cast<double>(c.particles.size()) * 1e-4, std::numbers::pi * 0.25, 0.003);
     const auto s = generate<3>("dimensions: 3\nparticleSpacing: 0.05\nregions:\n"
                                "  - {name: ball, sphere: {centre: [0, 0, 0], radius: 1}}\n");
-    EXPECT_NEAR(static_cast<double>(s.particles.size()) * 1.25e-4, 4.0 / 3.0 * std::numbers::pi, 0.01);
-    const auto y = generate<3>("dimensions: 3\nparticleSpacing: 0.05\nregions:\n"
-                               "  - {name: pipe, cylinder: {start: [0, 0, 0], end: [0, 0, 2], radius: 0.5}}\n");
-    EXPECT_NEAR(static_cast<double>(y.particles.size()) * 1.25e-4, std::numbers::pi * 0.25 * 2.0, 0.01);
+    EXPECT_NEAR(static_cast<double>(s.particles.size()) * 1.25e-4, 4.0 / 3.0 * std::numbers::pi,
+                0.01);
+    const auto y = generate<3>(
+        "dimensions: 3\nparticleSpacing: 0.05\nregions:\n"
+        "  - {name: pipe, cylinder: {start: [0, 0, 0], end: [0, 0, 2], radius: 0.5}}\n");
+    EXPECT_NEAR(static_cast<double>(y.particles.size()) * 1.25e-4, std::numbers::pi * 0.25 * 2.0,
+                0.01);
 }
 
 TEST(ParticleGenerator, BadRegionsAreClearErrors) {
@@ -140,31 +148,51 @@ TEST(ParticleGenerator, BadRegionsAreClearErrors) {
                              "  - {name: b, box: {min: [0.2, 0.2], max: [0.8, 0.8]}}\n")
                   .find("region 'b' fills no particle"),
               std::string::npos);
-    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [0.01, 0.01]}}\n")
-                  .find("system/particleDict:4: key 'regions[0].box': region 'a' fills no particle"),
-              std::string::npos);
-    EXPECT_NE(errorOf(head + "  - {name: a, cone: {min: [0, 0]}}\n").find("valid shapes: box, boxWalls"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(head + "  - {name: a, box: {min: [0, 0], max: [0.01, 0.01]}}\n")
+            .find("system/particleDict:4: key 'regions[0].box': region 'a' fills no particle"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(head + "  - {name: a, cone: {min: [0, 0]}}\n").find("valid shapes: box, boxWalls"),
+        std::string::npos);
     EXPECT_NE(errorOf(head + "  - {name: a, bx: {min: [0, 0]}}\n").find("did you mean 'box'"),
               std::string::npos);
-    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [1, 1]}, circle: {centre: [0, 0], radius: 1}}\n")
-                  .find("two shapes"),
-              std::string::npos);
-    EXPECT_NE(errorOf(head + "  - {name: a, sphere: {centre: [0, 0], radius: 1}}\n").find("use circle"),
-              std::string::npos);
-    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [1, 0], max: [0, 1]}}\n").find("min below max"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(
+            head +
+            "  - {name: a, box: {min: [0, 0], max: [1, 1]}, circle: {centre: [0, 0], radius: 1}}\n")
+            .find("two shapes"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(head + "  - {name: a, sphere: {centre: [0, 0], radius: 1}}\n").find("use circle"),
+        std::string::npos);
+    EXPECT_NE(
+        errorOf(head + "  - {name: a, box: {min: [1, 0], max: [0, 1]}}\n").find("min below max"),
+        std::string::npos);
     EXPECT_NE(errorOf(head + "  - {name: a, kind: water, box: {min: [0, 0], max: [1, 1]}}\n")
                   .find("fluid, wall, movingWall"),
               std::string::npos);
-    EXPECT_NE(errorOf(head + "  - {name: a, kind: wall, hydrostatic: true, box: {min: [0, 0], max: [1, 1]}}\n")
-                  .find("fluid regions"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(head +
+                "  - {name: a, kind: wall, hydrostatic: true, box: {min: [0, 0], max: [1, 1]}}\n")
+            .find("fluid regions"),
+        std::string::npos);
     EXPECT_NE(errorOf(head + "  - {name: a, boxWalls: {min: [0, 0], max: [1, 1], open: [top]}}\n")
                   .find("xmin, xmax, ymin, ymax"),
               std::string::npos);
     EXPECT_NE(errorOf("dimensions: 2\nparticleSpacing: -0.1\nregions: []\n").find("positive"),
               std::string::npos);
-    EXPECT_NE(errorOf("dimensions: 2\nparticleSpacing: 0.1\nregions: []\n").find("at least one region"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf("dimensions: 2\nparticleSpacing: 0.1\nregions: []\n").find("at least one region"),
+        std::string::npos);
+}
+
+TEST(ParticleGenerator, TheAnnotatedParticleDictGenerates) {
+    const auto dict = core::Dictionary::fromFile(SLUICE_SOURCE_DIR "/etc/caseDicts/particleDict");
+    const auto g = generation::generateParticles<2>(dict, water(), io::SphDict::EquationOfState{});
+    ASSERT_EQ(g.regions.size(), 4u);
+    EXPECT_EQ(g.regions[0].count, 100u * 200u);
+    EXPECT_NEAR(static_cast<double>(g.regions[1].count), std::numbers::pi * 0.04 / 1e-4, 20.0);
+    EXPECT_EQ(g.regions[2].count, (400u + 6u) * 3u + 2u * 3u * 300u);
+    EXPECT_EQ(g.regions[3].count, 400u * 3u);
 }

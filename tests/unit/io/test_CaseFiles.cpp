@@ -38,12 +38,14 @@ TEST(FluidProperties, ReadsDefaultsAndViscosityEitherWay) {
     EXPECT_DOUBLE_EQ(fluid.kinematicViscosity, 1e-6);
     EXPECT_FALSE(fluid.soundSpeed);
     EXPECT_EQ(fluid.gravity, Eigen::Vector3d(0, -9.81, 0));
-    const auto g = writeFile("fp2", "density: 1000\ndynamicViscosity: 2.0e-3\nsoundSpeed: 40\ngravity: [0, 0, -9.81]\n");
+    const auto g = writeFile(
+        "fp2", "density: 1000\ndynamicViscosity: 2.0e-3\nsoundSpeed: 40\ngravity: [0, 0, -9.81]\n");
     const auto fluid3 = io::readFluidProperties(g, 3);
     EXPECT_DOUBLE_EQ(fluid3.kinematicViscosity, 2e-6);
     EXPECT_DOUBLE_EQ(*fluid3.soundSpeed, 40);
     EXPECT_NE(errorOf(g, false).find("2D vector"), std::string::npos); // read as 2D
-    const auto both = writeFile("fp3", "density: 1000\ndynamicViscosity: 1e-3\nkinematicViscosity: 1e-6\n");
+    const auto both =
+        writeFile("fp3", "density: 1000\ndynamicViscosity: 1e-3\nkinematicViscosity: 1e-6\n");
     EXPECT_NE(errorOf(both, false).find("not both"), std::string::npos);
     const auto negative = writeFile("fp4", "density: 1000\nkinematicViscosity: -1e-6\n");
     EXPECT_NE(errorOf(negative, false).find(":2: key 'kinematicViscosity'"), std::string::npos);
@@ -78,10 +80,15 @@ TEST(SphDict, DefaultsAndChecks) {
         {"dimensions: 4\ntime: {endTime: 1}\n", ":1: key 'dimensions': expected one of 2, 3"},
         {"dimensions: 2\n", "key 'time'"},
         {"dimensions: 2\ntime: {endTime: 1, courantNumber: 1.5}\n", "time.courantNumber"},
-        {"dimensions: 2\ntime: {endTime: 1}\nkernel: {type: gauss}\n", "cubicSpline, wendlandC2, quinticSpline"},
-        {"dimensions: 2\ntime: {endTime: 1}\npressureSolver: {minIterations: 5, maxIterations: 3}\n", "must not exceed"},
-        {"dimensions: 2\ntime: {endTime: 1}\ndomain: {min: [0, 0], max: [1, 0], periodic: [x]}\n", "below domain.max"},
-        {"dimensions: 2\ntime: {endTime: 1}\ndomain: {min: [0, 0], max: [1, 1], periodic: [z]}\n", "among x, y"},
+        {"dimensions: 2\ntime: {endTime: 1}\nkernel: {type: gauss}\n",
+         "cubicSpline, wendlandC2, quinticSpline"},
+        {"dimensions: 2\ntime: {endTime: 1}\npressureSolver: {minIterations: 5, maxIterations: "
+         "3}\n",
+         "must not exceed"},
+        {"dimensions: 2\ntime: {endTime: 1}\ndomain: {min: [0, 0], max: [1, 0], periodic: [x]}\n",
+         "below domain.max"},
+        {"dimensions: 2\ntime: {endTime: 1}\ndomain: {min: [0, 0], max: [1, 1], periodic: [z]}\n",
+         "among x, y"},
         {"dimensions: 2\ntime: {endTime: 1}\nviscosity: {minimumDistanceFactor: 1}\n", "in (0, 1)"},
         {"dimensions: 2\ntime: {endTime: 1, fixedDeltaT: -1}\n", "positive number or none"},
     };
@@ -93,4 +100,50 @@ TEST(SphDict, DefaultsAndChecks) {
         fs::remove(file);
     }
     fs::remove(f);
+}
+
+TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
+    const fs::path dir = SLUICE_SOURCE_DIR "/etc/caseDicts";
+    const auto annotated = io::readSphDict(dir / "sphDict");
+    const io::SphDict defaults;
+    EXPECT_EQ(annotated.solver, defaults.solver);
+    EXPECT_EQ(annotated.kernel.type, defaults.kernel.type);
+    EXPECT_EQ(annotated.kernel.smoothingLengthRatio, defaults.kernel.smoothingLengthRatio);
+    EXPECT_EQ(annotated.equationOfState.pressureDegree, defaults.equationOfState.pressureDegree);
+    EXPECT_EQ(annotated.equationOfState.backgroundPressure,
+              defaults.equationOfState.backgroundPressure);
+    EXPECT_EQ(annotated.tensileCorrection.stabilityDegree,
+              defaults.tensileCorrection.stabilityDegree);
+    EXPECT_EQ(annotated.tensileCorrection.stabilityPositiveFactor,
+              defaults.tensileCorrection.stabilityPositiveFactor);
+    EXPECT_EQ(annotated.tensileCorrection.stabilityNegativeFactor,
+              defaults.tensileCorrection.stabilityNegativeFactor);
+    EXPECT_EQ(annotated.viscosity.model, defaults.viscosity.model);
+    EXPECT_EQ(annotated.viscosity.minimumDistanceFactor, defaults.viscosity.minimumDistanceFactor);
+    EXPECT_EQ(annotated.viscosity.clearyFactor, defaults.viscosity.clearyFactor);
+    EXPECT_EQ(annotated.viscosity.solution, defaults.viscosity.solution);
+    EXPECT_EQ(annotated.viscosity.implicitTolerance, defaults.viscosity.implicitTolerance);
+    EXPECT_EQ(annotated.viscosity.implicitMaxIterations, defaults.viscosity.implicitMaxIterations);
+    EXPECT_EQ(annotated.pressureSolver.relaxation, defaults.pressureSolver.relaxation);
+    EXPECT_EQ(annotated.pressureSolver.maxDensityError, defaults.pressureSolver.maxDensityError);
+    EXPECT_EQ(annotated.pressureSolver.minIterations, defaults.pressureSolver.minIterations);
+    EXPECT_EQ(annotated.pressureSolver.maxIterations, defaults.pressureSolver.maxIterations);
+    EXPECT_EQ(annotated.time.startFrom, defaults.time.startFrom);
+    EXPECT_EQ(annotated.time.endTime, defaults.time.endTime);
+    EXPECT_EQ(annotated.time.writeInterval, defaults.time.writeInterval);
+    EXPECT_EQ(annotated.time.courantNumber, defaults.time.courantNumber);
+    EXPECT_EQ(annotated.time.maxDeltaT, defaults.time.maxDeltaT);
+    EXPECT_EQ(annotated.time.fixedDeltaT, defaults.time.fixedDeltaT);
+    EXPECT_EQ(annotated.integrator.type, defaults.integrator.type);
+    EXPECT_EQ(annotated.integrator.arkodeMethod, defaults.integrator.arkodeMethod);
+    EXPECT_EQ(annotated.integrator.arkodeAdaptive, defaults.integrator.arkodeAdaptive);
+    EXPECT_EQ(annotated.integrator.relativeTolerance, defaults.integrator.relativeTolerance);
+    EXPECT_EQ(annotated.integrator.absoluteTolerance, defaults.integrator.absoluteTolerance);
+
+    const auto fluid = io::readFluidProperties(dir / "fluidProperties", 2);
+    const io::FluidProperties fluidDefaults;
+    EXPECT_EQ(fluid.density, fluidDefaults.density);
+    EXPECT_EQ(fluid.kinematicViscosity, fluidDefaults.kinematicViscosity);
+    EXPECT_EQ(fluid.soundSpeed, fluidDefaults.soundSpeed);
+    EXPECT_EQ(fluid.gravity, fluidDefaults.gravity);
 }

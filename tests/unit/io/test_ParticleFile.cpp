@@ -43,7 +43,8 @@ particles::ParticleSet<Dim> randomSet(std::size_t n) {
             v[k] = u(rng) * 1e-7; // values that a text format would round
         }
         set.add(x, v, 1000.0 + u(rng), u(rng) * 1e4, 0.001 * (1.0 + std::abs(u(rng))),
-                static_cast<particles::Kind>(i % 3), static_cast<std::int64_t>(i * 7 + (1LL << 40)));
+                static_cast<particles::Kind>(i % 3),
+                static_cast<std::int64_t>(i * 7 + (1LL << 40)));
     }
     return set;
 }
@@ -136,8 +137,12 @@ std::string readError(const fs::path& file) {
 
 } // namespace
 
-TEST(ParticleFile, RoundTripIsBitExact2D) { roundTrip<2>(); }
-TEST(ParticleFile, RoundTripIsBitExact3D) { roundTrip<3>(); }
+TEST(ParticleFile, RoundTripIsBitExact2D) {
+    roundTrip<2>();
+}
+TEST(ParticleFile, RoundTripIsBitExact3D) {
+    roundTrip<3>();
+}
 
 TEST(ParticleFile, ExtraArraysAreWritten) {
     const auto dir = scratch("extra");
@@ -161,7 +166,8 @@ TEST(ParticleFile, BadFilesGiveClearErrors) {
     writeBroken(dir / "noId.vtp", "id", "");
     EXPECT_NE(readError(dir / "noId.vtp").find("'id' is missing"), std::string::npos);
     writeBroken(dir / "vectorDensity.vtp", "", "density");
-    EXPECT_NE(readError(dir / "vectorDensity.vtp").find("array 'density': expected 1 component(s), found 3"),
+    EXPECT_NE(readError(dir / "vectorDensity.vtp")
+                  .find("array 'density': expected 1 component(s), found 3"),
               std::string::npos);
     writeBroken(dir / "badKind.vtp", "", "", 7.0);
     EXPECT_NE(readError(dir / "badKind.vtp").find("kind"), std::string::npos);
@@ -172,8 +178,10 @@ TEST(ParticleFile, BadFilesGiveClearErrors) {
     EXPECT_NO_THROW(io::readParticleFile<3>(dir / "z.vtp"));
 
     std::ofstream(dir / "text.vtp") << "dimensions: 2\nthis is not VTK\n";
-    EXPECT_NE(readError(dir / "text.vtp").find("expected a VTK XML PolyData file"), std::string::npos);
-    std::ofstream(dir / "truncated.vtp") << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece";
+    EXPECT_NE(readError(dir / "text.vtp").find("expected a VTK XML PolyData file"),
+              std::string::npos);
+    std::ofstream(dir / "truncated.vtp")
+        << "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\"><PolyData><Piece";
     EXPECT_NE(readError(dir / "truncated.vtp").find("VTK cannot read it"), std::string::npos);
     EXPECT_NE(readError(dir / "absent.vtp").find("does not exist"), std::string::npos);
     fs::remove_all(dir);

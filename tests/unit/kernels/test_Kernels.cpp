@@ -28,8 +28,9 @@ struct Tag {
     static constexpr int dim = D;
 };
 
-using AllKernels = ::testing::Types<Tag<CubicSpline, 2>, Tag<CubicSpline, 3>, Tag<WendlandC2, 2>,
-                                    Tag<WendlandC2, 3>, Tag<QuinticSpline, 2>, Tag<QuinticSpline, 3>>;
+using AllKernels =
+    ::testing::Types<Tag<CubicSpline, 2>, Tag<CubicSpline, 3>, Tag<WendlandC2, 2>,
+                     Tag<WendlandC2, 3>, Tag<QuinticSpline, 2>, Tag<QuinticSpline, 3>>;
 TYPED_TEST_SUITE(KernelProperties, AllKernels);
 
 /// The integral of W over space, by composite 8-point Gauss-Legendre on intervals that never
@@ -40,7 +41,7 @@ double integral(const K& W) {
     static const double node[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267,
                                    0.9602898564975363};
     static const double weight[4] = {0.3626837833783620, 0.3137066458778873, 0.2223810344533745,
-                                      0.1012285362903763};
+                                     0.1012285362903763};
     const int perUnit = 64;
     const double h = W.h();
     const int intervals = static_cast<int>(std::lround(K::supportFactor)) * perUnit;
@@ -51,8 +52,8 @@ double integral(const K& W) {
         for (int g = 0; g < 4; ++g) {
             for (const double sign : {-1.0, 1.0}) {
                 const double r = mid + sign * node[g] * 0.5 * width;
-                const double shell = Dim == 2 ? 2.0 * std::numbers::pi * r
-                                              : 4.0 * std::numbers::pi * r * r;
+                const double shell =
+                    Dim == 2 ? 2.0 * std::numbers::pi * r : 4.0 * std::numbers::pi * r * r;
                 sum += weight[g] * 0.5 * width * shell * W.W(r);
             }
         }
@@ -121,9 +122,10 @@ TYPED_TEST(KernelProperties, GradientIsFiniteDifferenceOfW) {
 /// Lattice sums around a lattice site at spacing dx with h = 1.3 dx.
 template <class K, int D>
 struct LatticeSums {
-    double unity = 0.0;                                        ///< sum V W
+    double unity = 0.0;                                                         ///< sum V W
     Eigen::Matrix<double, D, 1> gradient = Eigen::Matrix<double, D, 1>::Zero(); ///< sum V grad W
-    Eigen::Matrix<double, D, D> moment = Eigen::Matrix<double, D, D>::Zero();   ///< sum V (x_b - x_a) grad W^T
+    Eigen::Matrix<double, D, D> moment =
+        Eigen::Matrix<double, D, D>::Zero(); ///< sum V (x_b - x_a) grad W^T
 };
 
 template <class K, int D>
@@ -178,7 +180,8 @@ TYPED_TEST(KernelProperties, PartitionOfUnityAtHOverDx13) {
     double worst = 0.0;
     // At a lattice site and at points between sites.
     for (const double offset : {0.0, 0.25, 0.5}) {
-        const auto s = latticeSums<K, D>(dx, 1.3, Eigen::Matrix<double, D, 1>::Constant(offset * dx));
+        const auto s =
+            latticeSums<K, D>(dx, 1.3, Eigen::Matrix<double, D, 1>::Constant(offset * dx));
         worst = std::max(worst, std::abs(s.unity - 1.0));
     }
     std::printf("%s %dD: h/dx = 1.3, max |sum V W - 1| = %.2e\n", K::name, D, worst);
@@ -192,8 +195,10 @@ TEST(KernelSelection, NamesMapToTypesAndSupport) {
     EXPECT_THROW(kernelTypeFromName("gaussian"), std::invalid_argument);
     EXPECT_DOUBLE_EQ(supportFactor(KernelType::quinticSpline), 3.0);
     EXPECT_DOUBLE_EQ(supportFactor(KernelType::wendlandC2), 2.0);
-    const double w = visitKernel(KernelType::wendlandC2, 3, 0.1, [](const auto& W) { return W.W(0.0); });
+    const double w =
+        visitKernel(KernelType::wendlandC2, 3, 0.1, [](const auto& W) { return W.W(0.0); });
     EXPECT_DOUBLE_EQ(w, WendlandC2<3>(0.1).W(0.0));
-    EXPECT_THROW(visitKernel(KernelType::wendlandC2, 1, 0.1, [](const auto& W) { return W.W(0.0); }),
-                 std::invalid_argument);
+    EXPECT_THROW(
+        visitKernel(KernelType::wendlandC2, 1, 0.1, [](const auto& W) { return W.W(0.0); }),
+        std::invalid_argument);
 }

@@ -20,7 +20,8 @@ using Vec = Eigen::Matrix<double, Dim, 1>;
 
 /// Brute force: every pair, every periodic image, no shared code with the cell list.
 template <int Dim>
-double bruteDistance(const Vec<Dim>& a, const Vec<Dim>& b, const std::optional<PeriodicDomain<Dim>>& d) {
+double bruteDistance(const Vec<Dim>& a, const Vec<Dim>& b,
+                     const std::optional<PeriodicDomain<Dim>>& d) {
     double best = 1e300;
     const int images = 3; // two particles a period outside on either side: 3 periods apart
     std::array<int, Dim> shift{};
@@ -56,7 +57,8 @@ void compareWithBruteForce(const std::vector<Vec<Dim>>& x, double radius,
         const auto list = search.neighbours(i);
         const std::set<std::uint32_t> found(list.begin(), list.end());
         ASSERT_EQ(found.size(), list.size()) << "duplicate neighbour of " << i;
-        EXPECT_EQ(found.count(static_cast<std::uint32_t>(i)), 0u) << "a particle is its own neighbour";
+        EXPECT_EQ(found.count(static_cast<std::uint32_t>(i)), 0u)
+            << "a particle is its own neighbour";
         for (const auto j : found) {
             EXPECT_LT(bruteDistance<Dim>(x[i], x[j], domain), radius + band) << i << " " << j;
             const auto back = search.neighbours(j);
@@ -131,7 +133,8 @@ TEST(NeighbourSearch, RandomCloud2DPeriodicBoth) {
 }
 
 TEST(NeighbourSearch, RandomCloud3DPeriodicXZ) {
-    compareWithBruteForce<3>(randomCloud<3>(1500, 1.0, 5), 0.16, unitDomain<3>({true, false, true}));
+    compareWithBruteForce<3>(randomCloud<3>(1500, 1.0, 5), 0.16,
+                             unitDomain<3>({true, false, true}));
 }
 
 TEST(NeighbourSearch, ParticlesExactlyOnCellFaces) {
@@ -168,7 +171,8 @@ TEST(NeighbourSearch, CellOrderIsAPermutationSortedByCell) {
     // Reordering the particles keeps the pairs (as sets of ids).
     ParticleSet<3> set;
     for (std::size_t i = 0; i < x.size(); ++i) {
-        set.add(x[i], Eigen::Vector3d::Zero(), 1000.0, 0.0, 1.0, Kind::fluid, static_cast<std::int64_t>(i));
+        set.add(x[i], Eigen::Vector3d::Zero(), 1000.0, 0.0, 1.0, Kind::fluid,
+                static_cast<std::int64_t>(i));
     }
     search.findNeighbours(set.position);
     std::set<std::pair<std::int64_t, std::int64_t>> before;
@@ -198,7 +202,8 @@ TEST(NeighbourSearch, PointQueriesMatchBruteForce) {
     const auto x = randomCloud<2>(2000, 1.0, 8);
     NeighbourSearch<2> search(0.05, unitDomain<2>({true, false}));
     search.build(x);
-    for (const Vec<2> p : {Vec<2>(0.5, 0.5), Vec<2>(0.001, 0.3), Vec<2>(0.999, 0.0), Vec<2>(2.3, 0.7)}) {
+    for (const Vec<2> p :
+         {Vec<2>(0.5, 0.5), Vec<2>(0.001, 0.3), Vec<2>(0.999, 0.0), Vec<2>(2.3, 0.7)}) {
         std::set<std::size_t> found;
         search.forEachNeighbourOf(p, x, [&](std::size_t j) { found.insert(j); });
         std::set<std::size_t> expected;
