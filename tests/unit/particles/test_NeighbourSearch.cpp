@@ -202,7 +202,7 @@ TEST(NeighbourSearch, PointQueriesMatchBruteForce) {
     const auto x = randomCloud<2>(2000, 1.0, 8);
     NeighbourSearch<2> search(0.05, unitDomain<2>({true, false}));
     search.build(x);
-    for (const Vec<2> p :
+    for (const Vec<2>& p :
          {Vec<2>(0.5, 0.5), Vec<2>(0.001, 0.3), Vec<2>(0.999, 0.0), Vec<2>(2.3, 0.7)}) {
         std::set<std::size_t> found;
         search.forEachNeighbourOf(p, x, [&](std::size_t j) { found.insert(j); });
