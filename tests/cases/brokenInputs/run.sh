@@ -256,6 +256,21 @@ PREPARE='chmod 000 0/particles.vtp; [ "$(id -u)" = 0 ] && rm 0/particles.vtp && 
 broken particlesUnreadable checkCase 0/particles.vtp - "the particle file cannot be read" <<'YAML'
 YAML
 
+# Not an error: a misspelt key is a warning with a suggestion, and the run goes on.
+w="$work/warning"
+cp -r "$here/base" "$w"
+sed -i 's/smoothingLengthRatio/smoothingLenghtRatio/' "$w/system/sphDict"
+entries=$((entries + 1))
+if (cd "$w" && particleGen > stdout 2> stderr && checkCase >> stdout 2>> stderr) &&
+    grep -q "Warning: ./system/sphDict:5: unknown key 'kernel.smoothingLenghtRatio' is ignored (did you mean 'smoothingLengthRatio'?)" "$w/stderr"; then
+    passed=$((passed + 1))
+    echo "ok   misspeltKeyWarns: $(head -n 1 "$w/stderr")"
+else
+    failed=$((failed + 1))
+    echo "FAILED misspeltKeyWarns: no did-you-mean warning, or the run stopped"
+    sed 's/^/       /' "$w/stderr"
+fi
+
 echo "broken-input corpus: $entries entries"
 echo "$passed passed, $failed failed"
 [ "$failed" -eq 0 ] && [ "$entries" -ge 15 ]
