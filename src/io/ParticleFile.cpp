@@ -7,6 +7,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
+#include <vtkLogger.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -72,7 +73,7 @@ void addFieldValue(vtkFieldData* fd, const char* name, double value) {
 
 template <int Dim>
 void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
-                       double time, double particleSpacing, const std::vector<ExtraArray>& extra) {
+                       double time, double particleSpacing, const Extras& extras) {
     const auto n = static_cast<vtkIdType>(set.size());
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
@@ -113,7 +114,10 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     pd->AddArray(mass);
     pd->AddArray(kind);
     pd->AddArray(id);
-    for (const auto& e : extra) {
+    for (const auto& e : extras.arrays) {
+        if (e.values.size() != set.size() * static_cast<std::size_t>(e.components)) {
+            throw std::logic_error("extra array '" + e.name + "' has the wrong size");
+        }
         auto a = doubleArray(e.name.c_str(), e.components, n);
         for (vtkIdType i = 0; i < n * e.components; ++i) {
             a->SetValue(i, e.values[static_cast<std::size_t>(i)]);
@@ -122,6 +126,9 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     }
     addFieldValue(poly->GetFieldData(), "TimeValue", time);
     addFieldValue(poly->GetFieldData(), "particleSpacing", particleSpacing);
+    for (const auto& [key, value] : extras.fieldValues) {
+        addFieldValue(poly->GetFieldData(), key.c_str(), value);
+    }
 
     vtkNew<vtkXMLPolyDataWriter> writer;
     VtkMessages messages(writer);
@@ -164,6 +171,9 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
     vtkNew<vtkXMLPolyDataReader> reader;
     VtkMessages messages(reader);
     reader->SetFileName(file.c_str());
+    // VTK's internal parser objects log their own errors; the reader's observer gets the one
+    // that matters, so VTK's log is kept off the user's terminal.
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
     reader->Update();
     vtkPolyData* poly = reader->GetOutput();
     if (!messages.text().empty() || poly == nullptr) {
@@ -260,22 +270,48 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
         set.id[i] = ident64;
     }
 
-    vtkFieldData* fd = poly->GetFieldData();
-    if (vtkDataArray* t = fd ? fd->GetArray("TimeValue") : nullptr;
-        t && t->GetNumberOfTuples() > 0) {
-        out.time = t->GetComponent(0, 0);
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
+        vtkDataArray* array = pd->GetArray(a);
+        const std::string arrayName = array && array->GetName() ? array->GetName() : "";
+        if (array == nullptr || arrayName.empty() || arrayName == "velocity" ||
+            arrayName == "density" || arrayName == "pressure" || arrayName == "mass" ||
+            arrayName == "kind" || arrayName == "id") {
+            continue;
+        }
+        ExtraArray extra{arrayName, array->GetNumberOfComponents(), {}};
+        extra.values.resize(static_cast<std::size_t>(n * extra.components));
+        for (vtkIdType i = 0; i < n; ++i) {
+            for (int c = 0; c < extra.components; ++c) {
+                extra.values[static_cast<std::size_t>(i * extra.components + c)] =
+                    array->GetComponent(i, c);
+            }
+        }
+        out.extras.arrays.push_back(std::move(extra));
     }
-    if (vtkDataArray* s = fd ? fd->GetArray("particleSpacing") : nullptr;
-        s && s->GetNumberOfTuples() > 0) {
-        out.particleSpacing = s->GetComponent(0, 0);
+
+    vtkFieldData* fd = poly->GetFieldData();
+    for (int a = 0; fd && a < fd->GetNumberOfArrays(); ++a) {
+        vtkDataArray* array = fd->GetArray(a);
+        if (array == nullptr || array->GetName() == nullptr || array->GetNumberOfTuples() < 1) {
+            continue;
+        }
+        const std::string key = array->GetName();
+        const double value = array->GetComponent(0, 0);
+        if (key == "TimeValue") {
+            out.time = value;
+        } else if (key == "particleSpacing") {
+            out.particleSpacing = value;
+        } else {
+            out.extras.fieldValues[key] = value;
+        }
     }
     return out;
 }
 
 template void writeParticleFile<2>(const std::filesystem::path&, const particles::ParticleSet<2>&,
-                                   double, double, const std::vector<ExtraArray>&);
+                                   double, double, const Extras&);
 template void writeParticleFile<3>(const std::filesystem::path&, const particles::ParticleSet<3>&,
-                                   double, double, const std::vector<ExtraArray>&);
+                                   double, double, const Extras&);
 template ParticleFile<2> readParticleFile<2>(const std::filesystem::path&);
 template ParticleFile<3> readParticleFile<3>(const std::filesystem::path&);
 

@@ -7,6 +7,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,18 +21,34 @@ struct ExtraArray {
     std::vector<double> values; ///< size() * components, particle-major
 };
 
+/// What a solver writes beside the contract: per-particle arrays and single field values
+/// (soundSpeed, ...). Read back on restart, so that a restarted run continues bit for bit.
+struct Extras {
+    std::vector<ExtraArray> arrays;
+    std::map<std::string, double> fieldValues;
+
+    const ExtraArray* array(const std::string& name) const {
+        for (const auto& a : arrays) {
+            if (a.name == name) {
+                return &a;
+            }
+        }
+        return nullptr;
+    }
+};
+
 template <int Dim>
 struct ParticleFile {
     particles::ParticleSet<Dim> particles;
     double time = 0.0;
     std::optional<double> particleSpacing; ///< [m], when the file records it
+    Extras extras;                         ///< every other array and field value in the file
 };
 
 /// Writes `file` (the caller makes it appear atomically; see TimeDirectories).
 template <int Dim>
 void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
-                       double time, double particleSpacing,
-                       const std::vector<ExtraArray>& extra = {});
+                       double time, double particleSpacing, const Extras& extras = {});
 
 /// Reads and checks `file`: every contract array with its component count, finite values,
 /// positive mass and density, kind in {0, 1, 2}, unique ids, and z = 0 in 2D. Problems are
@@ -41,10 +58,10 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file);
 
 extern template void writeParticleFile<2>(const std::filesystem::path&,
                                           const particles::ParticleSet<2>&, double, double,
-                                          const std::vector<ExtraArray>&);
+                                          const Extras&);
 extern template void writeParticleFile<3>(const std::filesystem::path&,
                                           const particles::ParticleSet<3>&, double, double,
-                                          const std::vector<ExtraArray>&);
+                                          const Extras&);
 extern template ParticleFile<2> readParticleFile<2>(const std::filesystem::path&);
 extern template ParticleFile<3> readParticleFile<3>(const std::filesystem::path&);
 

@@ -37,7 +37,7 @@ std::string uniqueSuffix() {
 template <int Dim>
 fs::path writeTimeDirectory(const fs::path& caseDir, double time,
                             const particles::ParticleSet<Dim>& set, double particleSpacing,
-                            const std::vector<ExtraArray>& extra) {
+                            const Extras& extras) {
     const std::string name = core::timeName(time);
     const fs::path target = caseDir / name;
     const fs::path staging = caseDir / ("." + name + uniqueSuffix());
@@ -45,7 +45,7 @@ fs::path writeTimeDirectory(const fs::path& caseDir, double time,
     fs::remove_all(staging);
     fs::create_directories(staging);
     try {
-        writeParticleFile<Dim>(staging / "particles.vtp", set, time, particleSpacing, extra);
+        writeParticleFile<Dim>(staging / "particles.vtp", set, time, particleSpacing, extras);
     } catch (...) {
         fs::remove_all(staging);
         throw;
@@ -121,8 +121,8 @@ std::vector<PvdEntry> readPvd(const fs::path& pvdFile) {
 }
 
 template fs::path writeTimeDirectory<2>(const fs::path&, double, const particles::ParticleSet<2>&,
-                                        double, const std::vector<ExtraArray>&);
+                                        double, const Extras&);
 template fs::path writeTimeDirectory<3>(const fs::path&, double, const particles::ParticleSet<3>&,
-                                        double, const std::vector<ExtraArray>&);
+                                        double, const Extras&);
 
 } // namespace sluice::io

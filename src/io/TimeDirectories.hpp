@@ -24,8 +24,7 @@ std::filesystem::path pvdPath(const std::filesystem::path& caseDir);
 template <int Dim>
 std::filesystem::path writeTimeDirectory(const std::filesystem::path& caseDir, double time,
                                          const particles::ParticleSet<Dim>& set,
-                                         double particleSpacing,
-                                         const std::vector<ExtraArray>& extra = {});
+                                         double particleSpacing, const Extras& extras = {});
 
 /// Rewrites <caseName>.pvd to list every time directory of the case.
 void writePvd(const std::filesystem::path& caseDir);
@@ -41,9 +40,9 @@ std::vector<PvdEntry> readPvd(const std::filesystem::path& pvdFile);
 
 extern template std::filesystem::path writeTimeDirectory<2>(const std::filesystem::path&, double,
                                                             const particles::ParticleSet<2>&,
-                                                            double, const std::vector<ExtraArray>&);
+                                                            double, const Extras&);
 extern template std::filesystem::path writeTimeDirectory<3>(const std::filesystem::path&, double,
                                                             const particles::ParticleSet<3>&,
-                                                            double, const std::vector<ExtraArray>&);
+                                                            double, const Extras&);
 
 } // namespace sluice::io

@@ -147,12 +147,21 @@ TEST(ParticleFile, RoundTripIsBitExact3D) {
 TEST(ParticleFile, ExtraArraysAreWritten) {
     const auto dir = scratch("extra");
     const auto set = randomSet<2>(10);
-    io::ExtraArray a{"neighbourCount", 1, std::vector<double>(10, 3.0)};
-    io::writeParticleFile<2>(dir / "p.vtp", set, 0.0, 0.01, {a});
-    std::ifstream in(dir / "p.vtp");
-    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_NE(text.find("Name=\"neighbourCount\""), std::string::npos);
-    EXPECT_NO_THROW(io::readParticleFile<2>(dir / "p.vtp"));
+    io::Extras extras;
+    extras.arrays.push_back({"acceleration", 3, std::vector<double>(30)});
+    for (std::size_t i = 0; i < 30; ++i) {
+        extras.arrays[0].values[i] = 1.0 / (1.0 + static_cast<double>(i));
+    }
+    extras.fieldValues["soundSpeed"] = 1.0 / 3.0;
+    io::writeParticleFile<2>(dir / "p.vtp", set, 0.0, 0.01, extras);
+    const auto back = io::readParticleFile<2>(dir / "p.vtp");
+    ASSERT_EQ(back.extras.arrays.size(), 1u);
+    EXPECT_EQ(back.extras.arrays[0].name, "acceleration");
+    EXPECT_EQ(back.extras.arrays[0].components, 3);
+    EXPECT_TRUE(bitEqual(back.extras.arrays[0].values, extras.arrays[0].values));
+    EXPECT_EQ(back.extras.fieldValues.at("soundSpeed"), 1.0 / 3.0);
+    ASSERT_NE(back.extras.array("acceleration"), nullptr);
+    EXPECT_EQ(back.extras.array("velocity"), nullptr);
     fs::remove_all(dir);
 }
 
