@@ -1,2 +1,3 @@
 add_subdirectory(utilities/particleGen)
 add_subdirectory(utilities/checkCase)
+add_subdirectory(solvers/wcsphSolver)

@@ -8,7 +8,7 @@
 namespace sluice::core {
 
 int runApplication(const std::string& name, const std::string& purpose, int argc, char** argv,
-                   const std::function<void(const Arguments&)>& body) {
+                   const std::function<int(const Arguments&)>& body) {
     Arguments args;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
@@ -30,7 +30,7 @@ int runApplication(const std::string& name, const std::string& purpose, int argc
         if (!std::filesystem::is_directory(args.caseDir)) {
             throw InputError(args.caseDir.string(), 0, "", "the case directory does not exist");
         }
-        body(args);
+        return body(args);
     } catch (const InputError& e) {
         std::cerr << "Error: " << e.what() << "\n";
         return 1;
@@ -38,7 +38,6 @@ int runApplication(const std::string& name, const std::string& purpose, int argc
         std::cerr << "Error: " << e.what() << "\n";
         return 1;
     }
-    return 0;
 }
 
 } // namespace sluice::core

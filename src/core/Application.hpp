@@ -12,9 +12,10 @@ struct Arguments {
     std::filesystem::path caseDir = "."; ///< -case <dir>, default the working directory
 };
 
-/// Parses the arguments, prints the banner, runs `body` and turns exceptions into messages:
-/// InputError and any other exception -> "Error: ..." on stderr, exit status 1.
+/// Parses the arguments, prints the banner, runs `body` (whose result is the exit status) and
+/// turns exceptions into messages: InputError and any other exception -> "Error: ..." on
+/// stderr, exit status 1.
 int runApplication(const std::string& name, const std::string& purpose, int argc, char** argv,
-                   const std::function<void(const Arguments&)>& body);
+                   const std::function<int(const Arguments&)>& body);
 
 } // namespace sluice::core

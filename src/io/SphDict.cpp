@@ -48,7 +48,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
     const auto dict = Dictionary::fromFile(file);
     dict.warnUnknownKeys({"solver", "dimensions", "particleSpacing", "domain", "kernel",
                           "equationOfState", "tensileCorrection", "viscosity", "pressureSolver",
-                          "boundary", "time", "integrator", "functions"});
+                          "boundary", "time", "integrator", "functions", "densityDiffusion"});
     SphDict s;
     s.file = file.string();
     s.solver = dict.getChoiceOr("solver", {"wcsph", "iisph"}, s.solver);
@@ -119,6 +119,13 @@ SphDict readSphDict(const std::filesystem::path& file) {
                                          ") must not exceed maxIterations (" +
                                          std::to_string(p.maxIterations) + ")");
     }
+
+    const auto diffusion = dict.subDictOrEmpty("densityDiffusion");
+    diffusion.warnUnknownKeys({"model", "delta"});
+    s.densityDiffusion.model = diffusion.getChoiceOr(
+        "model", {"fourtakas", "molteniColagrossi", "none"}, s.densityDiffusion.model);
+    s.densityDiffusion.delta =
+        diffusion.getOr<double>("delta", s.densityDiffusion.delta, core::nonNegative<double>());
 
     if (dict.has("boundary")) {
         const auto boundary = dict.subDict("boundary");

@@ -59,6 +59,11 @@ struct SphDict {
         int maxIterations = 100;
     } pressureSolver;
 
+    struct DensityDiffusion {
+        std::string model = "fourtakas"; ///< fourtakas | molteniColagrossi | none
+        double delta = 0.1;              ///< delta of delta-SPH [-]
+    } densityDiffusion;
+
     std::optional<std::string> boundaryType; ///< empty: the solver's default
     int boundaryLine = 0;
 

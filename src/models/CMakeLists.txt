@@ -1,5 +1,6 @@
-# Physical models. Header-only so far (the equation of state); models with sources join later.
+# Physical models, header-only: they inline into the solvers' pair loops.
 add_library(sluice_models INTERFACE)
 add_library(sluice::models ALIAS sluice_models)
 target_include_directories(sluice_models INTERFACE ${PROJECT_SOURCE_DIR}/src)
 target_compile_features(sluice_models INTERFACE cxx_std_20)
+target_link_libraries(sluice_models INTERFACE sluice::core sluice::particles sluice::kernels)

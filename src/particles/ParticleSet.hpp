@@ -11,6 +11,19 @@
 
 namespace sluice::particles {
 
+/// Permutes `field` so that the new element i is the old element order[i], through `scratch`
+/// (which keeps its capacity, so a permutation every step allocates nothing after the first).
+template <class T>
+void applyOrder(std::vector<T>& field, std::vector<T>& scratch, const std::vector<std::size_t>& order) {
+    scratch.resize(field.size());
+    const auto n = static_cast<std::ptrdiff_t>(field.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        scratch[i] = field[order[i]];
+    }
+    field.swap(scratch);
+}
+
 /// The `kind` array of the case format.
 enum class Kind : std::int32_t { fluid = 0, wall = 1, movingWall = 2 };
 
@@ -59,13 +72,13 @@ public:
         if (order.size() != size()) {
             throw std::invalid_argument("ParticleSet::reorder: permutation of the wrong size");
         }
-        permute(position, scratchVec_, order);
-        permute(velocity, scratchVec_, order);
-        permute(density, scratchDouble_, order);
-        permute(pressure, scratchDouble_, order);
-        permute(mass, scratchDouble_, order);
-        permute(kind, scratchInt_, order);
-        permute(id, scratchId_, order);
+        applyOrder(position, scratchVec_, order);
+        applyOrder(velocity, scratchVec_, order);
+        applyOrder(density, scratchDouble_, order);
+        applyOrder(pressure, scratchDouble_, order);
+        applyOrder(mass, scratchDouble_, order);
+        applyOrder(kind, scratchInt_, order);
+        applyOrder(id, scratchId_, order);
     }
 
     /// Every field has the same length.
@@ -85,18 +98,6 @@ private:
         f(mass);
         f(kind);
         f(id);
-    }
-
-    template <class T>
-    static void permute(std::vector<T>& field, std::vector<T>& scratch,
-                        const std::vector<std::size_t>& order) {
-        scratch.resize(field.size());
-        const auto n = static_cast<std::ptrdiff_t>(field.size());
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
-            scratch[i] = field[order[i]];
-        }
-        field.swap(scratch);
     }
 
     std::vector<Vec> scratchVec_;

@@ -99,5 +99,6 @@ int main(int argc, char** argv) {
                 checkParticles<3>(file, sph, fluid);
             }
             core::info("The case reads without errors.");
+            return 0;
         });
 }

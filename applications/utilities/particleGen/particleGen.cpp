@@ -56,5 +56,6 @@ int main(int argc, char** argv) {
             } else {
                 generate<3>(args, particleDict, fluid, eos);
             }
+            return 0;
         });
 }

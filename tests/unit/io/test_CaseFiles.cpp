@@ -139,6 +139,8 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(annotated.integrator.arkodeAdaptive, defaults.integrator.arkodeAdaptive);
     EXPECT_EQ(annotated.integrator.relativeTolerance, defaults.integrator.relativeTolerance);
     EXPECT_EQ(annotated.integrator.absoluteTolerance, defaults.integrator.absoluteTolerance);
+    EXPECT_EQ(annotated.densityDiffusion.model, defaults.densityDiffusion.model);
+    EXPECT_EQ(annotated.densityDiffusion.delta, defaults.densityDiffusion.delta);
 
     const auto fluid = io::readFluidProperties(dir / "fluidProperties", 2);
     const io::FluidProperties fluidDefaults;

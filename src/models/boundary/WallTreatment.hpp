@@ -1,0 +1,45 @@
+#pragma once
+// WallTreatment: how wall particles (kind 1 fixed, kind 2 moving) take part in the fluid's
+// equations. Once per step, after the particles moved and the neighbour lists were rebuilt, a
+// treatment sets every wall particle's density and gauge pressure (which then enter Eq. 3-13
+// like a fluid particle's) and its viscousVelocity (the velocity the viscous terms 3-19/3-20
+// see, for no-slip). Wall particles never move with the fluid.
+//
+// Treatments are chosen by name with boundary.type (wallTreatments() in WallTreatments.hpp):
+//   adami    generalised wall boundary of Adami, Hu & Adams (2012), the WCSPH default
+//   dynamic  dynamic boundary particles of Crespo, Gomez-Gesteira & Dalrymple (2007), as in
+//            DualSPHysics
+
+#include "core/Registry.hpp"
+#include "models/eos/TaitEquationOfState.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <vector>
+
+namespace sluice::models {
+
+template <int Dim>
+struct WallState {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    particles::ParticleSet<Dim>& particles;          ///< walls' density and pressure are set
+    std::vector<Vec>& viscousVelocity;               ///< set for walls [m/s]
+    const particles::NeighbourSearch<Dim>& search;   ///< lists of the current positions
+    const eos::TaitEquationOfState& eos;
+    Vec gravity;                                     ///< [m/s^2]
+    double dt;                                       ///< the step being taken [s]
+};
+
+template <int Dim, class Kernel>
+class WallTreatment {
+public:
+    virtual ~WallTreatment() = default;
+    virtual void update(WallState<Dim>& state, const Kernel& W) const = 0;
+    /// Whether wall densities carry over from step to step (and so must be restarted from file).
+    virtual bool wallDensityIsState() const { return false; }
+};
+
+template <int Dim, class Kernel>
+using WallTreatmentRegistry = core::Registry<WallTreatment<Dim, Kernel>>;
+
+} // namespace sluice::models

@@ -1,0 +1,56 @@
+#pragma once
+// Viscosity of Cleary (1998), seed Eq. 3-20 (formulation §2.10), the form that also carries
+// turbulent and multi-fluid flows:
+//
+//   a^v_a = sum_b m_b xi / (rho_a rho_b) 4 mu_a mu_b / (mu_a + mu_b)
+//                 (v_ab . r_ab) / (r_ab^2 + eta^2) grad_a W_ab                      [m/s^2]
+//
+// xi = clearyFactor (default 4.963, Cleary's 2D value), eta^2 = minimumDistanceFactor dx^2
+// (Eq. 3-21). For one fluid 4 mu_a mu_b / (mu_a + mu_b) = 2 mu. A Taylor expansion gives
+// xi = d + 2 (4 in 2D, 5 in 3D) in the continuum limit; on a lattice at h/dx = 1.3 the
+// effective value is about 5.0 in 2D and 5.8 in 3D (formulation §2.10). The Poiseuille
+// validation calibrates it.
+//
+// Example specification (system/sphDict):
+//   viscosity:
+//     model: cleary
+//     clearyFactor: 4.963
+//     minimumDistanceFactor: 0.01
+//
+// Reference: P.W. Cleary (1998), Modelling confined multi-material heat and mass flows using
+// SPH, Appl. Math. Modelling 22:981-993.
+
+namespace sluice::models {
+
+class ClearyViscosity {
+public:
+    static constexpr const char* name = "cleary";
+
+    /// @param mu  dynamic viscosity [Pa s]; @param eta2 [m^2]; @param xi  clearyFactor
+    ClearyViscosity(double mu, double eta2, double xi)
+        : coefficient_(xi * 2.0 * mu)
+        , eta2_(eta2) {}
+
+    template <class Vec>
+    Vec pair(double mb, double rhoa, double rhob, const Vec& rab, double r2, const Vec& vab,
+             const Vec& gradW) const {
+        return (mb * coefficient_ / (rhoa * rhob) * vab.dot(rab) / (r2 + eta2_)) * gradW;
+    }
+
+private:
+    double coefficient_;
+    double eta2_;
+};
+
+/// viscosity.model: none, for inviscid runs.
+class NoViscosity {
+public:
+    static constexpr const char* name = "none";
+    NoViscosity(double, double, double) {}
+    template <class Vec>
+    Vec pair(double, double, double, const Vec&, double, const Vec&, const Vec&) const {
+        return Vec::Zero();
+    }
+};
+
+} // namespace sluice::models

@@ -1,0 +1,44 @@
+#pragma once
+// Laminar viscosity of Morris, Fox & Zhu (1997), seed Eq. 3-19 (formulation §2.9):
+//
+//   a^v_a = sum_b m_b (mu_a + mu_b) / (rho_a rho_b) (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) v_ab
+//                                                                                   [m/s^2]
+//
+// mu dynamic viscosity [Pa s], r_ab = r_a - r_b, v_ab = v_a - v_b, eta^2 = minimumDistanceFactor
+// dx^2 (Eq. 3-21). Since r . grad W <= 0, every pair pulls v_a towards v_b. Walls enter with
+// their no-slip velocity (the wall treatment's viscousVelocity). The lattice sum reproduces
+// nu lap v to about 4 % at h/dx = 1.3 (formulation §2.9).
+//
+// Example specification (system/sphDict):
+//   viscosity:
+//     model: morris
+//     minimumDistanceFactor: 0.01
+//     solution: explicit
+//
+// Reference: J.P. Morris, P.J. Fox, Y. Zhu (1997), Modeling low Reynolds number incompressible
+// flows using SPH, J. Comput. Phys. 136:214-226.
+
+namespace sluice::models {
+
+class MorrisViscosity {
+public:
+    static constexpr const char* name = "morris";
+
+    /// @param mu  dynamic viscosity [Pa s] (one fluid: mu_a = mu_b)
+    /// @param eta2  eta^2 of Eq. 3-21 [m^2]
+    MorrisViscosity(double mu, double eta2, double /*clearyFactor*/)
+        : twoMu_(2.0 * mu)
+        , eta2_(eta2) {}
+
+    template <class Vec>
+    Vec pair(double mb, double rhoa, double rhob, const Vec& rab, double r2, const Vec& vab,
+             const Vec& gradW) const {
+        return (mb * twoMu_ / (rhoa * rhob) * rab.dot(gradW) / (r2 + eta2_)) * vab;
+    }
+
+private:
+    double twoMu_;
+    double eta2_;
+};
+
+} // namespace sluice::models

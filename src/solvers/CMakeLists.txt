@@ -1,0 +1,11 @@
+add_library(sluice_solvers
+    common/CaseSetup.cpp
+    common/RunLoop.cpp
+    common/runSolver.cpp
+    wcsph/WcsphSolver.cpp
+)
+add_library(sluice::solvers ALIAS sluice_solvers)
+target_include_directories(sluice_solvers PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(sluice_solvers PUBLIC sluice::core sluice::io sluice::particles
+                                            sluice::kernels sluice::models sluice::integration)
+sluice_set_warnings(sluice_solvers)

@@ -1,0 +1,106 @@
+#include "CaseSetup.hpp"
+
+#include "core/Dictionary.hpp"
+#include "core/Log.hpp"
+#include "core/Strings.hpp"
+#include "core/Time.hpp"
+
+#include <limits>
+
+namespace sluice::solvers {
+
+namespace fs = std::filesystem;
+
+io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
+    const fs::path file = caseDir / "system" / "sphDict";
+    io::SphDict sph = io::readSphDict(file);
+    if (sph.solver != solver) {
+        const auto dict = core::Dictionary::fromFile(file);
+        dict.failWith("solver", "this is a " + sph.solver + " case; run " + sph.solver +
+                                    "Solver on it (or set solver: " + solver + ")");
+    }
+    return sph;
+}
+
+template <int Dim>
+CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
+    CaseData<Dim> c;
+    c.caseDir = caseDir;
+    c.sph = sph;
+    c.fluid = io::readFluidProperties(caseDir / "constant" / "fluidProperties", sph.dimensions);
+
+    c.startFile = caseDir / "0" / "particles.vtp";
+    if (sph.time.startFrom == "latestTime") {
+        if (const auto latest = core::latestTime(caseDir)) {
+            c.startFile = latest->path / "particles.vtp";
+        }
+    }
+    c.start = io::readParticleFile<Dim>(c.startFile);
+    c.restarted = c.start.time > 0.0;
+    if (c.start.time >= sph.time.endTime) {
+        throw core::InputError(sph.file, 0, "time.endTime",
+                               "the start time " + core::formatNumber(c.start.time) + " s (" +
+                                   c.startFile.string() + ") is not before endTime " +
+                                   core::formatNumber(sph.time.endTime) + " s");
+    }
+
+    if (sph.particleSpacing) {
+        c.particleSpacing = *sph.particleSpacing;
+    } else if (c.start.particleSpacing && *c.start.particleSpacing > 0.0) {
+        c.particleSpacing = *c.start.particleSpacing;
+    } else {
+        throw core::InputError(sph.file, 0, "particleSpacing",
+                               c.startFile.string() +
+                                   " records no particleSpacing; give particleSpacing in sphDict");
+    }
+
+    // The sound speed: from the restart file (so a restart continues exactly), a number, or auto.
+    const auto& set = c.start.particles;
+    const double g = c.fluid.gravity.norm();
+    double low = std::numeric_limits<double>::max();
+    double high = std::numeric_limits<double>::lowest();
+    double maxSpeed = 0.0;
+    std::size_t fluidCount = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (set.kindOf(i) != particles::Kind::fluid) {
+            continue;
+        }
+        ++fluidCount;
+        const double height = g > 0.0 ? -c.fluid.gravity.template head<Dim>().dot(set.position[i]) / g : 0.0;
+        low = std::min(low, height);
+        high = std::max(high, height);
+        maxSpeed = std::max(maxSpeed, set.velocity[i].norm());
+    }
+    if (fluidCount == 0) {
+        throw core::InputError(c.startFile.string(), 0, "", "the particles hold no fluid (kind 0)");
+    }
+    const auto estimate = [&] {
+        return io::autoSoundSpeed(c.fluid, high - low + c.particleSpacing, maxSpeed);
+    };
+    if (const auto it = c.start.extras.fieldValues.find("soundSpeed");
+        it != c.start.extras.fieldValues.end() && c.restarted) {
+        c.soundSpeed = it->second;
+        c.soundSpeedReason = "as recorded in " + c.startFile.string();
+    } else if (c.fluid.soundSpeed) {
+        c.soundSpeed = *c.fluid.soundSpeed;
+        c.soundSpeedReason = "from " + c.fluid.file;
+        const bool canEstimate = g > 0.0 || maxSpeed > 0.0 || c.fluid.referenceVelocity;
+        if (canEstimate && c.soundSpeed < estimate().value) {
+            const auto e = estimate();
+            core::warning(c.fluid.file + ":" + std::to_string(c.fluid.soundSpeedLine) +
+                          ": soundSpeed " + core::formatNumber(c.soundSpeed) +
+                          " m/s is below the auto estimate " + core::formatNumber(e.value) +
+                          " m/s (" + e.reason + "); the Mach number may exceed 0.1");
+        }
+    } else {
+        const auto e = estimate();
+        c.soundSpeed = e.value;
+        c.soundSpeedReason = "auto: " + e.reason;
+    }
+    return c;
+}
+
+template CaseData<2> loadCase<2>(const fs::path&, const io::SphDict&);
+template CaseData<3> loadCase<3>(const fs::path&, const io::SphDict&);
+
+} // namespace sluice::solvers

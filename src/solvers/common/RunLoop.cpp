@@ -1,0 +1,122 @@
+#include "RunLoop.hpp"
+
+#include "core/Strings.hpp"
+#include "core/Time.hpp"
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+namespace sluice::solvers {
+
+namespace {
+
+volatile std::sig_atomic_t pendingSignal = 0;
+
+extern "C" void onSignal(int signo) { pendingSignal = signo; }
+
+std::string format(const char* fmt, double value) {
+    char buffer[64];
+    std::snprintf(buffer, sizeof buffer, fmt, value);
+    return buffer;
+}
+
+using Clock = std::chrono::steady_clock;
+
+} // namespace
+
+int receivedSignal() { return pendingSignal; }
+
+int runTimeLoop(StepSolver& solver, const RunSettings& settings,
+                const std::filesystem::path& caseDir, std::ostream& log) {
+    pendingSignal = 0;
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+
+    const core::WriteSchedule schedule(0.0, settings.endTime, settings.writeInterval);
+    const double startTime = solver.time();
+    const auto wallStart = Clock::now();
+    auto lastProgress = wallStart;
+    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
+    long steps = 0;
+    double dtSum = 0.0;
+
+    log << "Starting time loop at t = " << core::formatNumber(startTime) << " s to endTime = "
+        << core::formatNumber(settings.endTime) << " s\n";
+
+    while (solver.time() < settings.endTime * (1.0 - 1e-12)) {
+        if (pendingSignal != 0) {
+            solver.write(caseDir);
+            log << "\nSignal " << pendingSignal << " received: wrote the state at t = "
+                << core::formatNumber(solver.time()) << " s to " << core::timeName(solver.time())
+                << "/ and stopped.\n";
+            log.flush();
+            return 128 + pendingSignal;
+        }
+        const double t = solver.time();
+        double dt = solver.stableTimeStep();
+        double newTime = t + dt;
+        const double nextWrite = schedule.nextWriteTime(t);
+        if (newTime >= nextWrite - 1e-9 * dt) {
+            newTime = nextWrite;
+            dt = nextWrite - t;
+        }
+
+        solver.keepGoodState();
+        solver.advance(dt, newTime);
+        ++steps;
+        dtSum += dt;
+
+        if (const auto bad = solver.diagnoseBlowUp()) {
+            solver.writeGoodState(caseDir);
+            log.flush();
+            std::cerr << "Error: the simulation blew up in the step from t = " << core::formatNumber(t)
+                      << " s to " << core::formatNumber(newTime) << " s: " << *bad
+                      << "\nThe last good state (t = " << core::formatNumber(t) << " s) is in "
+                      << (caseDir / core::timeName(t)).string() << "/\n";
+            return 2;
+        }
+
+        const StepReport r = solver.report();
+        if (settings.logEveryStep) {
+            log << "Time = " << core::formatNumber(newTime) << "  deltaT = " << format("%.3g", dt)
+                << "  particles = " << solver.particleCount() << "  maxSpeed = "
+                << format("%.3g", r.maxSpeed) << " m/s  densityError = "
+                << format("%.2g", 100.0 * r.meanDensityError) << " % (max "
+                << format("%.2g", 100.0 * r.maxDensityError) << " %)" << r.extra
+                << "  ExecutionTime = " << format("%.1f", elapsed()) << " s\n";
+        }
+        if (schedule.isWriteTime(newTime)) {
+            solver.write(caseDir);
+            log << "Wrote " << core::timeName(newTime) << "/\n";
+        }
+        const auto now = Clock::now();
+        if (std::chrono::duration<double>(now - lastProgress).count() >= settings.progressInterval) {
+            lastProgress = now;
+            const double fraction = (newTime - startTime) / (settings.endTime - startTime);
+            const double spent = elapsed();
+            log << "Progress: " << format("%.1f", 100.0 * fraction) << " % (t = "
+                << core::formatNumber(newTime) << " of " << core::formatNumber(settings.endTime)
+                << " s), elapsed " << format("%.0f", spent) << " s, remaining about "
+                << format("%.0f", fraction > 0.0 ? spent * (1.0 - fraction) / fraction : 0.0)
+                << " s\n";
+            log.flush();
+        }
+    }
+
+    const double wall = elapsed();
+    log << "\nEnd: " << steps << " steps to t = " << core::formatNumber(solver.time())
+        << " s, mean deltaT = " << format("%.3g", steps ? dtSum / static_cast<double>(steps) : 0.0)
+        << " s, ExecutionTime = " << format("%.2f", wall) << " s, "
+        << format("%.3g", wall > 0.0 ? static_cast<double>(solver.fluidParticleCount()) *
+                                           static_cast<double>(steps) / wall
+                                     : 0.0)
+        << " fluid particle-steps/s\n";
+    log.flush();
+    std::signal(SIGINT, SIG_DFL);
+    std::signal(SIGTERM, SIG_DFL);
+    return 0;
+}
+
+} // namespace sluice::solvers

@@ -1,0 +1,30 @@
+#pragma once
+// The time loop every solver application shares: steps to endTime, shortens the step to land
+// exactly on write times (multiples of writeInterval from t = 0), writes time directories and
+// the .pvd, prints the case format's log line every step and progress every few seconds,
+// writes the current state on SIGINT/SIGTERM, and on a blow-up writes the last good state.
+//
+// Exit codes: 0 finished, 2 blown up, 128 + signal number after SIGINT/SIGTERM.
+
+#include "solvers/common/StepSolver.hpp"
+
+#include <filesystem>
+#include <iosfwd>
+#include <optional>
+
+namespace sluice::solvers {
+
+struct RunSettings {
+    double endTime = 1.0;       ///< [s]
+    double writeInterval = 0.05; ///< [s]
+    double progressInterval = 5.0; ///< wall-clock seconds between progress lines
+    bool logEveryStep = true;
+};
+
+int runTimeLoop(StepSolver& solver, const RunSettings& settings,
+                const std::filesystem::path& caseDir, std::ostream& log);
+
+/// The signal received since the loop started (0 if none); for tests.
+int receivedSignal();
+
+} // namespace sluice::solvers

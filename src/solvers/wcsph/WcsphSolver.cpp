@@ -1,0 +1,363 @@
+#include "WcsphSolver.hpp"
+
+#include "core/Dictionary.hpp"
+#include "core/Log.hpp"
+#include "io/TimeDirectories.hpp"
+#include "models/boundary/WallTreatments.hpp"
+#include "models/corrections/FourtakasDiffusion.hpp"
+#include "models/corrections/MolteniColagrossiDiffusion.hpp"
+#include "models/viscosity/ClearyViscosity.hpp"
+#include "models/viscosity/MorrisViscosity.hpp"
+#include "solvers/wcsph/computeAcceleration.hpp"
+#include "solvers/wcsph/computeDensityRate.hpp"
+
+#include <chrono>
+#include <ostream>
+
+namespace sluice::wcsph {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+/// An InputError at `section.key` of the sphDict file, with its line.
+[[noreturn]] void failAt(const std::string& file, const std::string& section, const std::string& key,
+                         const std::string& message) {
+    const auto dict = core::Dictionary::fromFile(file);
+    dict.subDictOrEmpty(section).failWith(key, message);
+}
+
+using Clock = std::chrono::steady_clock;
+double millisecondsSince(Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+}
+
+template <int Dim>
+std::optional<particles::PeriodicDomain<Dim>> periodicDomain(const io::SphDict& sph) {
+    if (!sph.domain) {
+        return std::nullopt;
+    }
+    particles::PeriodicDomain<Dim> d;
+    d.min = sph.domain->min.head<Dim>();
+    d.max = sph.domain->max.head<Dim>();
+    for (int k = 0; k < Dim; ++k) {
+        d.periodic[k] = sph.domain->periodic[k];
+    }
+    return d;
+}
+
+} // namespace
+
+template <int Dim, class Kernel>
+WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream& log)
+    : set_(std::move(data.start.particles))
+    , W_(data.sph.kernel.smoothingLengthRatio * data.particleSpacing)
+    , search_(W_.supportRadius(), periodicDomain<Dim>(data.sph))
+    , domain_(periodicDomain<Dim>(data.sph))
+    , eos_(data.fluid.density, data.soundSpeed, data.sph.equationOfState.pressureDegree,
+           data.sph.equationOfState.backgroundPressure)
+    , tensile_(data.sph.tensileCorrection.stabilityDegree,
+               data.sph.tensileCorrection.stabilityPositiveFactor,
+               data.sph.tensileCorrection.stabilityNegativeFactor,
+               W_.W(data.particleSpacing))
+    , scheme_(data.sph.integrator.type == "symplecticEuler" ? integration::Scheme::symplecticEuler
+                                                            : integration::Scheme::leapfrog)
+    , viscosityModel_(data.sph.viscosity.model)
+    , diffusionModel_(data.sph.densityDiffusion.model)
+    , gravity_(data.fluid.gravity.template head<Dim>())
+    , allowed_(solvers::allowedBox(set_, W_.supportRadius(), domain_))
+    , dx_(data.particleSpacing)
+    , h_(W_.h())
+    , mu_(data.fluid.dynamicViscosity())
+    , nu_(data.fluid.kinematicViscosity)
+    , eta2_(data.sph.viscosity.minimumDistanceFactor * data.particleSpacing * data.particleSpacing)
+    , clearyFactor_(data.sph.viscosity.clearyFactor)
+    , delta_(data.sph.densityDiffusion.delta)
+    , courant_(data.sph.time.courantNumber)
+    , maxDeltaT_(data.sph.time.maxDeltaT)
+    , fixedDeltaT_(data.sph.time.fixedDeltaT)
+    , explicitViscosity_(data.sph.viscosity.model != "none" && data.fluid.kinematicViscosity > 0.0)
+    , time_(data.start.time) {
+    const auto& sph = data.sph;
+    if (sph.integrator.type == "arkode") {
+        failAt(sph.file, "integrator", "type",
+               "integrator arkode is not available in wcsphSolver yet; use leapfrog or "
+               "symplecticEuler");
+    }
+    if (sph.viscosity.solution == "implicit") {
+        failAt(sph.file, "viscosity", "solution",
+               "implicit viscosity is not available in wcsphSolver yet; use solution: explicit");
+    }
+    const std::string wallType = sph.boundaryType.value_or("adami");
+    const auto& registry = models::wallTreatments<Dim, Kernel>();
+    if (!registry.contains(wallType)) {
+        throw core::InputError(sph.file, sph.boundaryLine, "boundary.type",
+                               registry.unknownNameMessage(wallType));
+    }
+    walls_ = registry.create(wallType);
+
+    const std::size_t n = set_.size();
+    acceleration_.assign(n, Vec::Zero());
+    densityRate_.assign(n, 0.0);
+    viscousVelocity_.assign(n, Vec::Zero());
+    pOverRho2_.assign(n, 0.0);
+    tensileR_.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        fluidCount_ += set_.kindOf(i) == particles::Kind::fluid ? 1 : 0;
+    }
+
+    const auto* a = data.start.extras.array("acceleration");
+    const auto* r = data.start.extras.array("densityRate");
+    const auto rate = data.start.extras.fieldValues.find("maxViscousRate");
+    // The particles were written in cell order, so this leaves their order as it is and
+    // gives the neighbour lists the first density update needs.
+    updateNeighbours();
+    if (data.restarted && a && r && a->components == 3 && rate != data.start.extras.fieldValues.end()) {
+        // Continue from the acceleration the last step left, bit for bit.
+        for (std::size_t i = 0; i < n; ++i) {
+            for (int k = 0; k < Dim; ++k) {
+                acceleration_[i][k] = a->values[3 * i + static_cast<std::size_t>(k)];
+            }
+            densityRate_[i] = r->values[i];
+        }
+        maxViscousRate_ = rate->second;
+    } else {
+        computeFluidPressure();
+        updateWalls(0.0);
+        computeAcceleration();
+    }
+
+    log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
+        << " wall particles, dx = " << core::formatNumber(dx_) << " m\n"
+        << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
+        << " m, support radius " << core::formatNumber(W_.supportRadius()) << " m\n"
+        << "  soundSpeed c0 = " << core::formatNumber(eos_.soundSpeed()) << " m/s ("
+        << data.soundSpeedReason << ")\n"
+        << "  equation of state: Tait, gamma = " << core::formatNumber(eos_.pressureDegree())
+        << ", backgroundPressure = " << core::formatNumber(eos_.backgroundPressure()) << " Pa\n"
+        << "  viscosity " << viscosityModel_ << " (nu = " << core::formatNumber(nu_)
+        << " m^2/s), density diffusion " << diffusionModel_ << " (delta = "
+        << core::formatNumber(delta_) << "), walls " << wallType << ", tensile correction "
+        << (tensile_.enabled() ? "on" : "off") << ", integrator " << sph.integrator.type << "\n";
+    if (data.restarted) {
+        log << "  restarted from " << data.startFile.string() << " at t = "
+            << core::formatNumber(time_) << " s\n";
+    }
+}
+
+template <int Dim, class Kernel>
+double WcsphSolver<Dim, Kernel>::stableTimeStep() const {
+    double maxAcceleration2 = 0.0;
+    const auto n = static_cast<std::ptrdiff_t>(set_.size());
+#pragma omp parallel for schedule(static) reduction(max : maxAcceleration2)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (set_.kindOf(i) == particles::Kind::fluid) {
+            maxAcceleration2 = std::max(maxAcceleration2, acceleration_[i].squaredNorm());
+        }
+    }
+    // Decisions table: acoustic with the viscous rate, and the force criterion, times the
+    // Courant number; the explicit-viscous limit 0.125 h^2 / nu; maxDeltaT.
+    const double acoustic = h_ / (eos_.soundSpeed() + h_ * maxViscousRate_);
+    const double force = maxAcceleration2 > 0.0 ? std::sqrt(h_ / std::sqrt(maxAcceleration2))
+                                                : std::numeric_limits<double>::max();
+    double dt = courant_ * std::min(acoustic, force);
+    if (explicitViscosity_) {
+        dt = std::min(dt, 0.125 * h_ * h_ / nu_);
+    }
+    dt = std::min(dt, maxDeltaT_);
+    if (fixedDeltaT_) {
+        if (*fixedDeltaT_ > dt && !warnedFixedStep_) {
+            warnedFixedStep_ = true;
+            core::warning("fixedDeltaT = " + core::formatNumber(*fixedDeltaT_) +
+                          " s is above the stable step " + core::formatNumber(dt) + " s");
+        }
+        return *fixedDeltaT_;
+    }
+    return dt;
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
+    const auto [first, second] = integration::kickFractions(scheme_);
+    kick(first * dt);
+    updateDensity(dt);
+    drift(dt);
+    updateNeighbours();
+    computeFluidPressure();
+    updateWalls(dt);
+    computeAcceleration();
+    if (second > 0.0) {
+        kick(second * dt);
+    }
+    time_ = newTime;
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::kick(double dt) {
+    const auto t = Clock::now();
+    integration::kick(set_, acceleration_, dt);
+    stageTimes_.integration += millisecondsSince(t);
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::updateDensity(double dt) {
+    const auto t = Clock::now();
+    const double c0 = eos_.soundSpeed();
+    const DiffusionParameters p{2.0 * delta_ * h_ * c0, eta2_, eos_.restDensity() / (c0 * c0)};
+    if (diffusionModel_ == "fourtakas") {
+        computeDensityRate<Dim, Kernel, models::FourtakasDiffusion>(set_, search_, W_, p, gravity_,
+                                                                   densityRate_);
+    } else if (diffusionModel_ == "molteniColagrossi") {
+        computeDensityRate<Dim, Kernel, models::MolteniColagrossiDiffusion>(
+            set_, search_, W_, p, gravity_, densityRate_);
+    } else {
+        computeDensityRate<Dim, Kernel, NoDiffusion>(set_, search_, W_, p, gravity_, densityRate_);
+    }
+    integration::advanceDensity(set_, densityRate_, dt);
+    stageTimes_.density += millisecondsSince(t);
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::drift(double dt) {
+    const auto t = Clock::now();
+    integration::drift(set_, dt, domain_);
+    stageTimes_.integration += millisecondsSince(t);
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::updateNeighbours() {
+    const auto t = Clock::now();
+    // Keep the particles in cell order, then list the neighbours.
+    search_.build(set_.position);
+    const auto& order = search_.cellOrder();
+    set_.reorder(order);
+    particles::applyOrder(acceleration_, scratchVec_, order);
+    particles::applyOrder(densityRate_, scratchDouble_, order); // for output only
+    search_.findNeighbours(set_.position);
+    stageTimes_.neighbours += millisecondsSince(t);
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::computeFluidPressure() {
+    const auto t = Clock::now();
+    // Eq. 3-12 for the fluid; walls get theirs from the wall treatment.
+    const auto n = static_cast<std::ptrdiff_t>(set_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (set_.kindOf(i) == particles::Kind::fluid) {
+            set_.pressure[i] = eos_.pressure(set_.density[i]);
+            viscousVelocity_[i] = set_.velocity[i];
+        }
+    }
+    stageTimes_.walls += millisecondsSince(t);
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::updateWalls(double dt) {
+    const auto t = Clock::now();
+    models::WallState<Dim> state{set_, viscousVelocity_, search_, eos_, gravity_, dt};
+    walls_->update(state, W_);
+    stageTimes_.walls += millisecondsSince(t);
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::computeAcceleration() {
+    const auto t = Clock::now();
+    // P / rho^2 and Monaghan's R_a (Eq. 3-17) once per particle, for the pair loop.
+    const auto n = static_cast<std::ptrdiff_t>(set_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        const double P = set_.pressure[i] + eos_.backgroundPressure();
+        const double rho = set_.density[i];
+        pOverRho2_[i] = P / (rho * rho);
+        tensileR_[i] = tensile_.coefficient(P, rho);
+    }
+    const AccelerationInputs<Dim> in{set_, search_, viscousVelocity_, pOverRho2_, tensileR_, eta2_};
+    if (viscosityModel_ == "morris") {
+        maxViscousRate_ = wcsph::computeAcceleration<Dim, Kernel>(
+            in, W_, models::MorrisViscosity(mu_, eta2_, clearyFactor_), tensile_, gravity_,
+            acceleration_);
+    } else if (viscosityModel_ == "cleary") {
+        maxViscousRate_ = wcsph::computeAcceleration<Dim, Kernel>(
+            in, W_, models::ClearyViscosity(mu_, eta2_, clearyFactor_), tensile_, gravity_,
+            acceleration_);
+    } else {
+        maxViscousRate_ = wcsph::computeAcceleration<Dim, Kernel>(
+            in, W_, models::NoViscosity(mu_, eta2_, clearyFactor_), tensile_, gravity_,
+            acceleration_);
+    }
+    stageTimes_.forces += millisecondsSince(t);
+}
+
+template <int Dim, class Kernel>
+io::Extras WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration,
+                                            const std::vector<double>& densityRate,
+                                            double maxViscousRate) const {
+    io::Extras e;
+    io::ExtraArray a{"acceleration", 3, std::vector<double>(3 * acceleration.size(), 0.0)};
+    for (std::size_t i = 0; i < acceleration.size(); ++i) {
+        for (int k = 0; k < Dim; ++k) {
+            a.values[3 * i + static_cast<std::size_t>(k)] = acceleration[i][k];
+        }
+    }
+    e.arrays.push_back(std::move(a));
+    e.arrays.push_back({"densityRate", 1, densityRate});
+    e.fieldValues["soundSpeed"] = eos_.soundSpeed();
+    e.fieldValues["maxViscousRate"] = maxViscousRate;
+    return e;
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
+    io::writeTimeDirectory<Dim>(caseDir, time_, set_, dx_,
+                                extras(acceleration_, densityRate_, maxViscousRate_));
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::keepGoodState() {
+    good_.set = set_;
+    good_.acceleration = acceleration_;
+    good_.densityRate = densityRate_;
+    good_.time = time_;
+    good_.maxViscousRate = maxViscousRate_;
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
+    io::writeTimeDirectory<Dim>(caseDir, good_.time, good_.set, dx_,
+                                extras(good_.acceleration, good_.densityRate, good_.maxViscousRate));
+}
+
+namespace {
+
+template <int Dim>
+std::unique_ptr<solvers::StepSolver> create(solvers::CaseData<Dim> data, std::ostream& log) {
+    switch (kernels::kernelTypeFromName(data.sph.kernel.type)) {
+    case kernels::KernelType::cubicSpline:
+        return std::make_unique<WcsphSolver<Dim, kernels::CubicSpline<Dim>>>(std::move(data), log);
+    case kernels::KernelType::wendlandC2:
+        return std::make_unique<WcsphSolver<Dim, kernels::WendlandC2<Dim>>>(std::move(data), log);
+    case kernels::KernelType::quinticSpline:
+        return std::make_unique<WcsphSolver<Dim, kernels::QuinticSpline<Dim>>>(std::move(data), log);
+    }
+    throw std::logic_error("unhandled kernel type");
+}
+
+} // namespace
+
+std::unique_ptr<solvers::StepSolver> createWcsphSolver(const fs::path& caseDir,
+                                                       const io::SphDict& sph, std::ostream& log) {
+    if (sph.dimensions == 2) {
+        return create<2>(solvers::loadCase<2>(caseDir, sph), log);
+    }
+    return create<3>(solvers::loadCase<3>(caseDir, sph), log);
+}
+
+template class WcsphSolver<2, kernels::CubicSpline<2>>;
+template class WcsphSolver<2, kernels::WendlandC2<2>>;
+template class WcsphSolver<2, kernels::QuinticSpline<2>>;
+template class WcsphSolver<3, kernels::CubicSpline<3>>;
+template class WcsphSolver<3, kernels::WendlandC2<3>>;
+template class WcsphSolver<3, kernels::QuinticSpline<3>>;
+
+} // namespace sluice::wcsph

@@ -1,0 +1,123 @@
+#pragma once
+// WcsphSolver: weakly compressible SPH (seed Eq. 3-10..3-21). Density by the continuity
+// equation with delta-SPH diffusion, pressure by the Tait equation of state, the symmetric
+// pressure gradient with Monaghan's tensile correction, Morris or Cleary viscosity, walls by a
+// WallTreatment, leapfrog or symplectic Euler in time. The kernel and the dimension are
+// template parameters, so every pair loop is compiled for them.
+//
+// A step (see integration/Leapfrog.hpp; symplecticEuler kicks dt first and 0 last):
+//   kick(dt/2); updateDensity(dt); drift(dt); updateNeighbours(); computeFluidPressure();
+//   updateWalls(dt); computeAcceleration(); kick(dt/2);
+
+#include "kernels/Kernels.hpp"
+#include "models/boundary/WallTreatment.hpp"
+#include "models/eos/TaitEquationOfState.hpp"
+#include "models/pressure/MonaghanTensileCorrection.hpp"
+#include "integration/Leapfrog.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "solvers/common/CaseSetup.hpp"
+#include "solvers/common/Diagnostics.hpp"
+#include "solvers/common/StepSolver.hpp"
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+
+namespace sluice::wcsph {
+
+template <int Dim, class Kernel>
+class WcsphSolver final : public solvers::StepSolver {
+public:
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+
+    WcsphSolver(solvers::CaseData<Dim> data, std::ostream& log);
+
+    double time() const override { return time_; }
+    std::size_t particleCount() const override { return set_.size(); }
+    std::size_t fluidParticleCount() const override { return fluidCount_; }
+    double stableTimeStep() const override;
+    void advance(double dt, double newTime) override;
+    solvers::StepReport report() const override { return solvers::fluidReport(set_, eos_.restDensity()); }
+    void write(const std::filesystem::path& caseDir) const override;
+    void keepGoodState() override;
+    void writeGoodState(const std::filesystem::path& caseDir) const override;
+    std::optional<std::string> diagnoseBlowUp() const override {
+        return solvers::diagnoseFluid(set_, eos_.restDensity(), allowed_);
+    }
+
+    // For tests and benchmarks.
+    const particles::ParticleSet<Dim>& particles() const { return set_; }
+    const std::vector<Vec>& acceleration() const { return acceleration_; }
+    const Kernel& kernel() const { return W_; }
+    double soundSpeed() const { return eos_.soundSpeed(); }
+    /// Milliseconds spent in each stage so far.
+    struct StageTimes {
+        double neighbours = 0, density = 0, walls = 0, forces = 0, integration = 0;
+    };
+    const StageTimes& stageTimes() const { return stageTimes_; }
+
+private:
+    // The stages of a step, in order.
+    void kick(double dt);
+    void updateDensity(double dt);
+    void drift(double dt);
+    void updateNeighbours();
+    void computeFluidPressure();
+    void updateWalls(double dt);
+    void computeAcceleration();
+
+    struct Snapshot {
+        particles::ParticleSet<Dim> set;
+        std::vector<Vec> acceleration;
+        std::vector<double> densityRate;
+        double time = 0.0;
+        double maxViscousRate = 0.0;
+    };
+    io::Extras extras(const std::vector<Vec>& acceleration, const std::vector<double>& densityRate,
+                      double maxViscousRate) const;
+
+    particles::ParticleSet<Dim> set_;
+    std::vector<Vec> acceleration_;        ///< dv/dt at the end of the last step [m/s^2]
+    std::vector<double> densityRate_;      ///< drho/dt of the last step (for output)
+    std::vector<Vec> viscousVelocity_;     ///< what the viscous terms see of each particle
+    std::vector<double> pOverRho2_;        ///< P / rho^2, P absolute
+    std::vector<double> tensileR_;         ///< R_a (Eq. 3-17)
+    std::vector<Vec> scratchVec_;
+    std::vector<double> scratchDouble_;
+    Snapshot good_;
+
+    Kernel W_;
+    particles::NeighbourSearch<Dim> search_;
+    std::optional<particles::PeriodicDomain<Dim>> domain_;
+    eos::TaitEquationOfState eos_;
+    models::MonaghanTensileCorrection tensile_;
+    std::unique_ptr<models::WallTreatment<Dim, Kernel>> walls_;
+    integration::Scheme scheme_;
+    std::string viscosityModel_;
+    std::string diffusionModel_;
+    Vec gravity_;
+    solvers::AllowedBox<Dim> allowed_;
+
+    double dx_;            ///< [m]
+    double h_;             ///< [m]
+    double mu_;            ///< dynamic viscosity [Pa s]
+    double nu_;            ///< kinematic viscosity [m^2/s]
+    double eta2_;          ///< [m^2]
+    double clearyFactor_;
+    double delta_;
+    double courant_;
+    double maxDeltaT_;
+    std::optional<double> fixedDeltaT_;
+    bool explicitViscosity_;
+    double time_ = 0.0;
+    double maxViscousRate_ = 0.0;
+    std::size_t fluidCount_ = 0;
+    StageTimes stageTimes_;
+    mutable bool warnedFixedStep_ = false;
+};
+
+/// Builds the WCSPH solver for a case: dimension and kernel from system/sphDict.
+std::unique_ptr<solvers::StepSolver> createWcsphSolver(const std::filesystem::path& caseDir,
+                                                       const io::SphDict& sph, std::ostream& log);
+
+} // namespace sluice::wcsph

@@ -1,0 +1,75 @@
+#pragma once
+// The acceleration of every fluid particle, the momentum equation 3-11:
+//
+//   dv_a/dt = -sum_b m_b (P_a/rho_a^2 + P_b/rho_b^2 + R_ab f_ab^n) grad_a W_ab         (3-13)
+//             + a^v_a (Morris 3-19 or Cleary 3-20, guard 3-21) + g
+//
+// P absolute pressure (gauge + backgroundPressure), R_ab f_ab^n the tensile correction
+// (3-14..3-18). Walls enter with the density and pressure their WallTreatment gave them and
+// with their no-slip viscousVelocity. The viscosity model is a template parameter, so it inlines
+// here; each particle writes only its own acceleration: no atomics. Returns the largest viscous
+// rate max |v_ab . r_ab| / (r_ab^2 + eta^2) over fluid pairs [1/s] for the time step.
+
+#include "models/pressure/MonaghanTensileCorrection.hpp"
+#include "models/pressure/SymmetricPressureGradient.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "particles/ParticleSet.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace sluice::wcsph {
+
+template <int Dim>
+struct AccelerationInputs {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    const particles::ParticleSet<Dim>& set;
+    const particles::NeighbourSearch<Dim>& search;
+    const std::vector<Vec>& viscousVelocity; ///< fluid: velocity; walls: no-slip velocity
+    const std::vector<double>& pOverRho2;    ///< P / rho^2, P absolute [Pa m^6/kg^2]
+    const std::vector<double>& tensileR;     ///< R_a of Eq. 3-17
+    double eta2;                             ///< [m^2]
+};
+
+template <int Dim, class Kernel, class Viscosity>
+double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
+                           const Viscosity& viscosity,
+                           const models::MonaghanTensileCorrection& tensile,
+                           const Eigen::Matrix<double, Dim, 1>& gravity,
+                           std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    const auto& set = in.set;
+    const auto n = static_cast<std::ptrdiff_t>(set.size());
+    const bool withTensile = tensile.enabled();
+    double maxRate = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : maxRate)
+    for (std::ptrdiff_t a = 0; a < n; ++a) {
+        if (set.kindOf(a) != particles::Kind::fluid) {
+            acceleration[a] = Vec::Zero();
+            continue;
+        }
+        const Vec xa = set.position[a];
+        const Vec va = set.velocity[a];
+        const double rhoa = set.density[a];
+        const double pa = in.pOverRho2[a];
+        const double Ra = in.tensileR[a];
+        Vec acc = gravity;
+        for (const auto b : in.search.neighbours(a)) {
+            const Vec rab = in.search.separation(xa, set.position[b]);
+            const double r2 = rab.squaredNorm();
+            const double r = std::sqrt(r2);
+            const Vec gradW = W.F(r) * rab;
+            const double mb = set.mass[b];
+            const double tension = withTensile ? tensile.pairTerm(Ra, in.tensileR[b], W.W(r)) : 0.0;
+            acc += models::SymmetricPressureGradient::pair(mb, pa, in.pOverRho2[b], tension, gradW);
+            const Vec vab = va - in.viscousVelocity[b];
+            acc += viscosity.pair(mb, rhoa, set.density[b], rab, r2, vab, gradW);
+            maxRate = std::max(maxRate, std::abs(vab.dot(rab)) / (r2 + in.eta2));
+        }
+        acceleration[a] = acc;
+    }
+    return maxRate;
+}
+
+} // namespace sluice::wcsph
