@@ -77,7 +77,8 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
     auto& set = out.particles;
     std::unordered_set<std::int64_t> taken;
     std::vector<PendingRegion> pending;
-    const double mass = fluid.density * std::pow(dx, Dim);
+    const double cellVolume = std::pow(dx, Dim);
+    const double mass = fluid.density * cellVolume;
 
     for (const auto& region : regions) {
         const std::string name = region.get<std::string>("name");
@@ -179,6 +180,10 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
                 const double depth = surface - set.position[i].dot(up);
                 set.pressure[i] = fluid.density * g * depth;
                 set.density[i] = tait.density(set.pressure[i]);
+                // The mass of the lattice cell at that density, so that m / rho is the
+                // particle's volume dx^d; with rho0 dx^d the SPH gradients of the column
+                // would be short by rho0 / rho and its pressure settle ~1 % too steep.
+                set.mass[i] = set.density[i] * cellVolume;
             }
         }
     }

@@ -5,7 +5,9 @@
 // the order the regions are listed; a site already taken by an earlier region is skipped, so
 // regions never overlap. Masses are rho0 dx^d. A fluid region with `hydrostatic: true` starts
 // with the hydrostatic gauge pressure rho0 |g| d, d the depth below that region's own free
-// surface (its highest site plus dx/2), and the Tait density of that pressure (Eq. 3-12).
+// surface (its highest site plus dx/2), the Tait density rho of that pressure (Eq. 3-12), and
+// the mass rho dx^d, so that every particle's volume m / rho is still its lattice cell dx^d
+// (with rho0 dx^d the column's SPH pressure gradient settles about 1 % too steep).
 //
 // Example specification (system/particleDict):
 //   dimensions: 2

@@ -47,7 +47,9 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
 
     while (solver.time() < settings.endTime * (1.0 - 1e-12)) {
         if (pendingSignal != 0) {
-            solver.write(caseDir);
+            if (settings.writeTimeDirectories) {
+                solver.write(caseDir);
+            }
             log << "\nSignal " << pendingSignal << " received: wrote the state at t = "
                 << core::formatNumber(solver.time()) << " s to " << core::timeName(solver.time())
                 << "/ and stopped.\n";
@@ -69,7 +71,9 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
         dtSum += dt;
 
         if (const auto bad = solver.diagnoseBlowUp()) {
-            solver.writeGoodState(caseDir);
+            if (settings.writeTimeDirectories) {
+                solver.writeGoodState(caseDir);
+            }
             log.flush();
             std::cerr << "Error: the simulation blew up in the step from t = " << core::formatNumber(t)
                       << " s to " << core::formatNumber(newTime) << " s: " << *bad
@@ -87,9 +91,13 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
                 << format("%.2g", 100.0 * r.maxDensityError) << " %)" << r.extra
                 << "  ExecutionTime = " << format("%.1f", elapsed()) << " s\n";
         }
-        if (schedule.isWriteTime(newTime)) {
+        const bool writeTime = schedule.isWriteTime(newTime);
+        if (writeTime && settings.writeTimeDirectories) {
             solver.write(caseDir);
             log << "Wrote " << core::timeName(newTime) << "/\n";
+        }
+        if (settings.observer) {
+            settings.observer(newTime, writeTime);
         }
         const auto now = Clock::now();
         if (std::chrono::duration<double>(now - lastProgress).count() >= settings.progressInterval) {

@@ -9,6 +9,7 @@
 #include "solvers/common/StepSolver.hpp"
 
 #include <filesystem>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 
@@ -19,6 +20,9 @@ struct RunSettings {
     double writeInterval = 0.05; ///< [s]
     double progressInterval = 5.0; ///< wall-clock seconds between progress lines
     bool logEveryStep = true;
+    bool writeTimeDirectories = true; ///< false: write nothing (tests that only observe)
+    /// Called after every step with the new time and whether it is a write time.
+    std::function<void(double time, bool writeTime)> observer;
 };
 
 int runTimeLoop(StepSolver& solver, const RunSettings& settings,

@@ -100,6 +100,8 @@ TEST(ParticleGenerator, HydrostaticPressureIsRhoGDepthWithTaitDensity) {
         const double depth = 0.8 - g.particles.position[i][1];
         worst = std::max(worst, std::abs(g.particles.pressure[i] - 1000.0 * 9.81 * depth));
         EXPECT_NEAR(tait.pressure(g.particles.density[i]), g.particles.pressure[i], 1e-6);
+        // Volume m / rho is the lattice cell.
+        EXPECT_NEAR(g.particles.mass[i] / g.particles.density[i], 0.01 * 0.01, 1e-18);
     }
     EXPECT_LT(worst, 1e-9);
     // Deepest particle: depth 0.8 - dx/2.

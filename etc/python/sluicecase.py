@@ -1,0 +1,72 @@
+"""Reading Sluice cases from Python (Debian's python3 with python3-vtk9 and numpy).
+
+    import sys, os; sys.path.insert(0, os.path.join(os.environ["SLUICE_DIR"], "etc", "python"))
+    import sluicecase
+    for t, p in sluicecase.times("."):          # every time directory, in time order
+        x, y = p["x"][:, 0], p["x"][:, 1]
+        fluid = p["kind"] == 0
+
+Each particles dict holds numpy arrays: x (n x 3), every point-data array by its name
+("velocity", "density", "pressure", "mass", "kind", "id", "acceleration", ...), and "time".
+"""
+import os
+
+import numpy as np
+from vtkmodules.util.numpy_support import vtk_to_numpy
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader
+
+
+def read_particles(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    data = reader.GetOutput()
+    if data is None or data.GetPoints() is None:
+        raise RuntimeError(f"cannot read {path}")
+    out = {"x": vtk_to_numpy(data.GetPoints().GetData()).copy()}
+    pd = data.GetPointData()
+    for i in range(pd.GetNumberOfArrays()):
+        out[pd.GetArrayName(i)] = vtk_to_numpy(pd.GetArray(i)).copy()
+    fd = data.GetFieldData()
+    for i in range(fd.GetNumberOfArrays()):
+        out[fd.GetArrayName(i)] = fd.GetArray(i).GetTuple1(0)
+    out["time"] = out.get("TimeValue", 0.0)
+    return out
+
+
+def time_directories(case):
+    """(time, name) of every time directory holding particles.vtp, in time order."""
+    found = []
+    for name in os.listdir(case):
+        try:
+            t = float(name)
+        except ValueError:
+            continue
+        if os.path.isfile(os.path.join(case, name, "particles.vtp")):
+            found.append((t, name))
+    return sorted(found)
+
+
+def times(case, start=-np.inf, end=np.inf):
+    """Yields (time, particles) for every time directory with start <= time <= end."""
+    for t, name in time_directories(case):
+        if start - 1e-12 <= t <= end + 1e-12:
+            yield t, read_particles(os.path.join(case, name, "particles.vtp"))
+
+
+def refdata(name):
+    """Reads a CSV of the repository's refdata/ (or $SLUICE_REFDATA): the '#' lines skipped,
+    then a header row; returns {column: numpy array}, missing values as NaN."""
+    here = os.path.dirname(os.path.abspath(__file__))
+    candidates = [os.environ.get("SLUICE_REFDATA", ""), os.path.join(here, "..", "..", "refdata")]
+    for d in candidates:
+        path = os.path.join(d, name)
+        if d and os.path.isfile(path):
+            with open(path) as f:
+                lines = [l.strip() for l in f if l.strip() and not l.startswith("#")]
+            header = lines[0].split(",")
+            rows = [[float(v) if v else np.nan for v in l.split(",")] for l in lines[1:]]
+            rows = [r + [np.nan] * (len(header) - len(r)) for r in rows]
+            table = np.array(rows)
+            return {h: table[:, i] for i, h in enumerate(header)}
+    raise FileNotFoundError(f"reference data {name} not found in {candidates}")

@@ -1,0 +1,91 @@
+#pragma once
+// ValidationCase: a tutorial copied into a scratch directory, its dictionaries edited for the
+// test (resolution, end time), its particles generated, and its solver built in-process, so a
+// test can look at every step without writing time directories.
+
+#include "core/Dictionary.hpp"
+#include "generation/ParticleGenerator.hpp"
+#include "io/TimeDirectories.hpp"
+#include "solvers/common/CaseSetup.hpp"
+#include "solvers/common/RunLoop.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace sluice::validation {
+
+namespace fs = std::filesystem;
+
+class ValidationCase {
+public:
+    /// Copies tutorials/<tutorial> (system/ and constant/) into a fresh scratch directory.
+    ValidationCase(const std::string& tutorial, const std::string& name)
+        : dir_(fs::temp_directory_path() / ("sluice_validation_" + name)) {
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+        const fs::path source = fs::path(SLUICE_SOURCE_DIR) / "tutorials" / tutorial;
+        fs::copy(source / "system", dir_ / "system", fs::copy_options::recursive);
+        fs::copy(source / "constant", dir_ / "constant", fs::copy_options::recursive);
+    }
+    ~ValidationCase() { fs::remove_all(dir_); }
+    ValidationCase(const ValidationCase&) = delete;
+    ValidationCase& operator=(const ValidationCase&) = delete;
+
+    const fs::path& dir() const { return dir_; }
+
+    /// Sets `dotted.key` of a dictionary file ("system/sphDict") to a YAML value ("0.5", "[1, 0]").
+    void set(const std::string& file, const std::string& key, const std::string& value) {
+        YAML::Node root = YAML::LoadFile((dir_ / file).string());
+        YAML::Node node = root;
+        std::stringstream path(key);
+        std::string part;
+        std::vector<std::string> parts;
+        while (std::getline(path, part, '.')) {
+            parts.push_back(part);
+        }
+        for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+            node.reset(node[parts[i]]);
+        }
+        node[parts.back()] = YAML::Load(value);
+        std::ofstream out(dir_ / file);
+        out << root << "\n";
+    }
+
+    /// particleGen, in-process.
+    template <int Dim>
+    void generate() {
+        const auto dict = core::Dictionary::fromFile(dir_ / "system" / "particleDict");
+        const auto sph = io::readSphDict(dir_ / "system" / "sphDict");
+        const auto fluid = io::readFluidProperties(dir_ / "constant" / "fluidProperties", Dim);
+        const auto g = generation::generateParticles<Dim>(dict, fluid, sph.equationOfState);
+        io::writeTimeDirectory<Dim>(dir_, 0.0, g.particles, g.particleSpacing);
+    }
+
+    template <int Dim>
+    solvers::CaseData<Dim> load(const std::string& solver = "wcsph") const {
+        return solvers::loadCase<Dim>(dir_, solvers::readSolverDict(dir_, solver));
+    }
+
+private:
+    fs::path dir_;
+};
+
+/// Runs a solver to endTime without writing, calling observe(time, writeTime) after each step.
+template <class Observer>
+int run(solvers::StepSolver& solver, double endTime, double sampleInterval, std::ostream& log,
+        Observer&& observe) {
+    solvers::RunSettings s;
+    s.endTime = endTime;
+    s.writeInterval = sampleInterval;
+    s.logEveryStep = false;
+    s.progressInterval = 1e9;
+    s.writeTimeDirectories = false;
+    s.observer = observe;
+    return solvers::runTimeLoop(solver, s, ".", log);
+}
+
+} // namespace sluice::validation
