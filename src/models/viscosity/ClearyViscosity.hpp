@@ -37,6 +37,13 @@ public:
         return (mb * coefficient_ / (rhoa * rhob) * vab.dot(rab) / (r2 + eta2_)) * gradW;
     }
 
+    /// The operator is xi nu / (d + 2) [lap v + 2 grad div v]: on a compression mode it is
+    /// 3 xi / (d + 2) times nu lap v, so the explicit step 0.125 h^2 / nu shrinks by that factor
+    /// (3.7 in 2D with xi = 4.963; without it the Poiseuille test blows up).
+    static double stiffness(double clearyFactor, int dimensions) {
+        return 3.0 * clearyFactor / (dimensions + 2.0);
+    }
+
 private:
     double coefficient_;
     double eta2_;
@@ -51,6 +58,7 @@ public:
     Vec pair(double, double, double, const Vec&, double, const Vec&, const Vec&) const {
         return Vec::Zero();
     }
+    static double stiffness(double, int) { return 0.0; }
 };
 
 } // namespace sluice::models

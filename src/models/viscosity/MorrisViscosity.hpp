@@ -36,6 +36,10 @@ public:
         return (mb * twoMu_ / (rhoa * rhob) * rab.dot(gradW) / (r2 + eta2_)) * vab;
     }
 
+    /// How much stiffer than nu lap v the operator is: the explicit step is
+    /// 0.125 h^2 / (nu * stiffness) (Morris et al. 1997 give 0.125 h^2 / nu).
+    static double stiffness(double /*clearyFactor*/, int /*dimensions*/) { return 1.0; }
+
 private:
     double twoMu_;
     double eta2_;

@@ -95,6 +95,9 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
                                registry.unknownNameMessage(wallType));
     }
     walls_ = registry.create(wallType);
+    viscousStiffness_ = viscosityModel_ == "cleary"
+                            ? models::ClearyViscosity::stiffness(clearyFactor_, Dim)
+                            : models::MorrisViscosity::stiffness(clearyFactor_, Dim);
 
     const std::size_t n = set_.size();
     acceleration_.assign(n, Vec::Zero());
@@ -162,7 +165,7 @@ double WcsphSolver<Dim, Kernel>::stableTimeStep() const {
                                                 : std::numeric_limits<double>::max();
     double dt = courant_ * std::min(acoustic, force);
     if (explicitViscosity_) {
-        dt = std::min(dt, 0.125 * h_ * h_ / nu_);
+        dt = std::min(dt, 0.125 * h_ * h_ / (nu_ * viscousStiffness_));
     }
     dt = std::min(dt, maxDeltaT_);
     if (fixedDeltaT_) {

@@ -104,6 +104,7 @@ private:
     double nu_;            ///< kinematic viscosity [m^2/s]
     double eta2_;          ///< [m^2]
     double clearyFactor_;
+    double viscousStiffness_ = 1.0; ///< explicit-viscous step is 0.125 h^2 / (nu * this)
     double delta_;
     double courant_;
     double maxDeltaT_;

@@ -1,0 +1,124 @@
+// tutorials/wcsph/poiseuille2D as a test: start-up plane Poiseuille flow (Morris, Fox & Zhu
+// 1997) between no-slip plates 1 mm apart, nu = 1e-6 m^2/s, body force 2e-4 m/s^2, against the
+// series solution (refdata/analytic.py, poiseuille_transient). For Morris and for Cleary
+// viscosity at three resolutions: the profile is within 3 % of u_max at t = 0.0225 s and
+// 0.1125 s and within 2 % at t = 1 s (steady to 5e-5), and the error falls as dx does.
+
+#include "ValidationCase.hpp"
+#include "kernels/WendlandC2.hpp"
+#include "solvers/wcsph/WcsphSolver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+using namespace sluice;
+
+namespace {
+
+constexpr double F = 2.0e-4, nu = 1.0e-6, L = 1.0e-3;
+constexpr double uMax = F * L * L / (8.0 * nu);
+
+/// Morris et al. (1997), as refdata/analytic.py writes it: u > 0 for F > 0, u(y, 0) = 0.
+double poiseuille(double y, double t) {
+    double u = F / (2.0 * nu) * y * (L - y);
+    for (int n = 0; n < 200; ++n) {
+        const double m = 2.0 * n + 1.0;
+        u -= 4.0 * F * L * L / (nu * std::pow(std::numbers::pi, 3) * m * m * m) *
+             std::sin(m * std::numbers::pi * y / L) *
+             std::exp(-m * m * std::numbers::pi * std::numbers::pi * nu * t / (L * L));
+    }
+    return u;
+}
+
+struct Errors {
+    double early = 0, transient = 0, steady = 0;   ///< max |u - u_exact| / u_max at 0.0225, 0.1125, 1 s
+    double transientRms = 0;                       ///< RMS of the same at 0.1125 s
+};
+
+/// A number in full, for a YAML value (std::to_string keeps 6 decimals: 1.25e-5 -> 0.000013).
+std::string exact(double x) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.17g", x);
+    return buffer;
+}
+
+Errors run(const std::string& model, int n, double hOverDx, int layers, double clearyFactor) {
+    validation::ValidationCase c("wcsph/poiseuille2D", "poiseuille_" + model + std::to_string(n));
+    const double dx = L / n, length = 16 * dx;
+    const std::string box = "{min: [0, 0], max: [" + exact(length) + ", 0.001]}";
+    c.set("system/particleDict", "particleSpacing", exact(dx));
+    c.set("system/particleDict", "regions",
+          "[{name: water, kind: fluid, box: " + box + "}, {name: plates, kind: wall, boxWalls: "
+          "{min: [0, 0], max: [" + exact(length) + ", 0.001], layers: " +
+              std::to_string(layers) + ", open: [xmin, xmax]}}]");
+    c.set("system/sphDict", "domain.max", "[" + exact(length) + ", 1.1e-3]");
+    c.set("system/sphDict", "kernel.smoothingLengthRatio", exact(hOverDx));
+    c.set("system/sphDict", "viscosity.model", model);
+    c.set("system/sphDict", "viscosity.clearyFactor", exact(clearyFactor));
+    c.generate<2>();
+    std::stringstream log;
+    wcsph::WcsphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>(), log);
+    Errors e;
+    const int rc = validation::run(solver, 1.0, 0.0225, log, [&](double t, bool sample) {
+        const bool early = std::abs(t - 0.0225) < 1e-9, transient = std::abs(t - 0.1125) < 1e-9;
+        const bool steady = std::abs(t - 1.0) < 1e-9;
+        if (!sample || !(early || transient || steady)) {
+            return;
+        }
+        double worst = 0.0, sum2 = 0.0;
+        int count = 0;
+        const auto& set = solver.particles();
+        for (std::size_t i = 0; i < set.size(); ++i) {
+            if (set.kindOf(i) == particles::Kind::fluid) {
+                const double d = (set.velocity[i].x() - poiseuille(set.position[i].y(), t)) / uMax;
+                worst = std::max(worst, std::abs(d));
+                sum2 += d * d;
+                ++count;
+            }
+        }
+        (early ? e.early : transient ? e.transient : e.steady) = worst;
+        if (transient) {
+            e.transientRms = std::sqrt(sum2 / count);
+        }
+    });
+    EXPECT_EQ(rc, 0) << log.str();
+    std::printf("poiseuille2D %s, L/dx = %d, h/dx = %.1f: max error / u_max %.2f %% (t = 0.0225 s), "
+                "%.2f %% (0.1125 s, RMS %.3f %%), %.2f %% (1 s)\n",
+                model.c_str(), n, hOverDx, 100 * e.early, 100 * e.transient, 100 * e.transientRms,
+                100 * e.steady);
+    return e;
+}
+
+void checkConvergence(const std::string& model, double hOverDx, int layers, double clearyFactor,
+                      const std::vector<int>& resolutions) {
+    std::vector<Errors> errors;
+    for (const int n : resolutions) {
+        errors.push_back(run(model, n, hOverDx, layers, clearyFactor));
+        EXPECT_LT(errors.back().early, 0.03);
+        EXPECT_LT(errors.back().transient, 0.03);
+        EXPECT_LT(errors.back().steady, 0.02);
+    }
+    for (std::size_t k = 1; k < errors.size(); ++k) {
+        const double ratio = static_cast<double>(resolutions[k]) / resolutions[k - 1];
+        std::printf("poiseuille2D %s: observed order %.2f (steady max) and %.2f (transient RMS) "
+                    "from L/dx = %d to %d\n",
+                    model.c_str(), std::log(errors[k - 1].steady / errors[k].steady) / std::log(ratio),
+                    std::log(errors[k - 1].transientRms / errors[k].transientRms) / std::log(ratio),
+                    resolutions[k - 1], resolutions[k]);
+        EXPECT_LT(errors[k].transientRms, errors[k - 1].transientRms);
+    }
+}
+
+} // namespace
+
+TEST(WcsphPoiseuille, MorrisMatchesTheStartUpSolutionAndConverges) {
+    checkConvergence("morris", 2.0, 4, 4.963, {20, 40, 80});
+}
+
+TEST(WcsphPoiseuille, ClearyMatchesTheStartUpSolutionAndConverges) {
+    checkConvergence("cleary", 1.3, 3, 4.963, {10, 20, 40});
+}
