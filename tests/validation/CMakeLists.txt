@@ -1,6 +1,6 @@
 # Validation: the tutorials against exact solutions and experiments, label "validation".
 add_executable(test_validation_wcsph test_wcsphHydrostaticTank.cpp test_wcsphDamBreak.cpp
-                                     test_wcsphPoiseuille.cpp)
+                                     test_wcsphPoiseuille.cpp test_wcsphTensileCorrection.cpp)
 target_link_libraries(test_validation_wcsph PRIVATE sluice::solvers sluice::generation GTest::gtest_main)
 target_compile_definitions(test_validation_wcsph PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sluice_set_warnings(test_validation_wcsph)

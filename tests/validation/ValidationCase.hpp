@@ -13,6 +13,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 
@@ -30,6 +31,15 @@ public:
         const fs::path source = fs::path(SLUICE_SOURCE_DIR) / "tutorials" / tutorial;
         fs::copy(source / "system", dir_ / "system", fs::copy_options::recursive);
         fs::copy(source / "constant", dir_ / "constant", fs::copy_options::recursive);
+    }
+    /// A case from the text of its files ({"system/sphDict", "..."}, ...).
+    ValidationCase(const std::string& name, const std::map<std::string, std::string>& files)
+        : dir_(fs::temp_directory_path() / ("sluice_validation_" + name)) {
+        fs::remove_all(dir_);
+        for (const auto& [file, text] : files) {
+            fs::create_directories((dir_ / file).parent_path());
+            std::ofstream(dir_ / file) << text;
+        }
     }
     ~ValidationCase() { fs::remove_all(dir_); }
     ValidationCase(const ValidationCase&) = delete;
