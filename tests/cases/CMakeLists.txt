@@ -10,3 +10,8 @@ add_test(NAME case.runFunctions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600)
+
+add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)
+add_test(NAME case.signalsAndBlowUp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals/run.sh)
+set_tests_properties(case.restartIsBitwise case.signalsAndBlowUp
+                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600)

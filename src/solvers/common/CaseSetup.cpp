@@ -16,7 +16,7 @@ io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
     io::SphDict sph = io::readSphDict(file);
     if (sph.solver != solver) {
         const auto dict = core::Dictionary::fromFile(file);
-        dict.failWith("solver", "this is a " + sph.solver + " case; run " + sph.solver +
+        dict.failWith("solver", "this case is for the " + sph.solver + " solver; run " + sph.solver +
                                     "Solver on it (or set solver: " + solver + ")");
     }
     return sph;

@@ -18,7 +18,7 @@ broken() {
     entries=$((entries + 1))
     local c="$work/$name"
     cp -r "$here/base" "$c"
-    if [ "$app" = checkCase ]; then
+    if [ "$app" = checkCase ] || [ "$app" = wcsphSolver ]; then
         (cd "$c" && particleGen >/dev/null 2>&1) || { echo "FAILED $name: the base case does not generate"; failed=$((failed + 1)); return; }
     fi
     local content
@@ -45,6 +45,9 @@ broken() {
     [[ "$err" == *"$expected"* ]] || why="$why; the message lacks '$expected'"
     if [ "$app" = particleGen ] && [ -e "$c/0" ]; then
         why="$why; a failed particleGen left 0/ behind"
+    fi
+    if [ "$app" = wcsphSolver ] && [ -n "$(cd "$c" && ls -d [1-9]* 0.* 2>/dev/null)" ]; then
+        why="$why; a failed wcsphSolver wrote a time directory"
     fi
     if [ -z "$why" ]; then
         passed=$((passed + 1))
@@ -254,6 +257,57 @@ YAML
 
 PREPARE='chmod 000 0/particles.vtp; [ "$(id -u)" = 0 ] && rm 0/particles.vtp && mkdir 0/particles.vtp' \
 broken particlesUnreadable checkCase 0/particles.vtp - "the particle file cannot be read" <<'YAML'
+YAML
+
+# --- The solver: its own keys, and everything it reads. ---------------------------------------
+solverDict() { # the base sphDict with the given lines appended
+    printf 'solver: wcsph\ndimensions: 2\nkernel:\n  type: wendlandC2\n  smoothingLengthRatio: 1.3\ntime:\n  endTime: 0.001\n  writeInterval: 0.0005\n%s\n' "$1"
+}
+
+solverDict "viscosity:
+  model: laminar" | broken solverUnknownViscosity wcsphSolver system/sphDict 10 "expected one of morris, cleary, none, found 'laminar'"
+
+solverDict "integrator:
+  type: rungeKutta" | broken solverUnknownIntegrator wcsphSolver system/sphDict 10 "expected one of leapfrog, symplecticEuler, arkode"
+
+solverDict "integrator:
+  type: arkode" | broken solverArkodeNotYet wcsphSolver system/sphDict 10 "arkode is not available in wcsphSolver yet"
+
+solverDict "viscosity:
+  solution: implicit" | broken solverImplicitNotYet wcsphSolver system/sphDict 10 "implicit viscosity is not available in wcsphSolver yet"
+
+solverDict "boundary:
+  type: mirror" | broken solverUnknownBoundary wcsphSolver system/sphDict 10 "unknown boundary type 'mirror'; valid boundary types: adami, dynamic"
+
+solverDict "densityDiffusion:
+  model: antuono" | broken solverUnknownDiffusion wcsphSolver system/sphDict 10 "fourtakas, molteniColagrossi, none"
+
+broken solverRefusesIisphCase wcsphSolver system/sphDict 1 "this case is for the iisph solver; run iisphSolver on it" <<'YAML'
+solver: iisph
+dimensions: 2
+time:
+  endTime: 0.001
+YAML
+
+solverDict "equationOfState:
+  pressureDegree: 0" | broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'"
+
+solverDict "tensileCorrection:
+  stabilityNegativeFactor: -0.2" | broken solverNegativeTensileFactor wcsphSolver system/sphDict 10 "expected a number that is not negative, found '-0.2'"
+
+solverDict "time:
+  endTime: 0.002" | broken solverDuplicateTime wcsphSolver system/sphDict 9 "appears twice (first on line 6)"
+
+PREPARE='rm 0/particles.vtp' \
+broken solverMissingParticles wcsphSolver 0/particles.vtp - "the particle file does not exist" <<'YAML'
+YAML
+
+PREPARE='head -c 900 0/particles.vtp > cut && mv cut 0/particles.vtp' \
+broken solverTruncatedParticles wcsphSolver 0/particles.vtp - "VTK cannot read it" <<'YAML'
+YAML
+
+broken solverParticlesNotVtk wcsphSolver 0/particles.vtp - "expected a VTK XML PolyData file" <<'YAML'
+<html>not particles</html>
 YAML
 
 # Not an error: a misspelt key is a warning with a suggestion, and the run goes on.
