@@ -264,23 +264,23 @@ solverDict() { # the base sphDict with the given lines appended
     printf 'solver: wcsph\ndimensions: 2\nkernel:\n  type: wendlandC2\n  smoothingLengthRatio: 1.3\ntime:\n  endTime: 0.001\n  writeInterval: 0.0005\n%s\n' "$1"
 }
 
-solverDict "viscosity:
-  model: laminar" | broken solverUnknownViscosity wcsphSolver system/sphDict 10 "expected one of morris, cleary, none, found 'laminar'"
+broken solverUnknownViscosity wcsphSolver system/sphDict 10 "expected one of morris, cleary, none, found 'laminar'" < <(solverDict "viscosity:
+  model: laminar")
 
-solverDict "integrator:
-  type: rungeKutta" | broken solverUnknownIntegrator wcsphSolver system/sphDict 10 "expected one of leapfrog, symplecticEuler, arkode"
+broken solverUnknownIntegrator wcsphSolver system/sphDict 10 "expected one of leapfrog, symplecticEuler, arkode" < <(solverDict "integrator:
+  type: rungeKutta")
 
-solverDict "integrator:
-  type: arkode" | broken solverArkodeNotYet wcsphSolver system/sphDict 10 "arkode is not available in wcsphSolver yet"
+broken solverArkodeNotYet wcsphSolver system/sphDict 10 "arkode is not available in wcsphSolver yet" < <(solverDict "integrator:
+  type: arkode")
 
-solverDict "viscosity:
-  solution: implicit" | broken solverImplicitNotYet wcsphSolver system/sphDict 10 "implicit viscosity is not available in wcsphSolver yet"
+broken solverImplicitNotYet wcsphSolver system/sphDict 10 "implicit viscosity is not available in wcsphSolver yet" < <(solverDict "viscosity:
+  solution: implicit")
 
-solverDict "boundary:
-  type: mirror" | broken solverUnknownBoundary wcsphSolver system/sphDict 10 "unknown boundary type 'mirror'; valid boundary types: adami, dynamic"
+broken solverUnknownBoundary wcsphSolver system/sphDict 10 "unknown boundary type 'mirror'; valid boundary types: adami, dynamic" < <(solverDict "boundary:
+  type: mirror")
 
-solverDict "densityDiffusion:
-  model: antuono" | broken solverUnknownDiffusion wcsphSolver system/sphDict 10 "fourtakas, molteniColagrossi, none"
+broken solverUnknownDiffusion wcsphSolver system/sphDict 10 "fourtakas, molteniColagrossi, none" < <(solverDict "densityDiffusion:
+  model: antuono")
 
 broken solverRefusesIisphCase wcsphSolver system/sphDict 1 "this case is for the iisph solver; run iisphSolver on it" <<'YAML'
 solver: iisph
@@ -289,14 +289,14 @@ time:
   endTime: 0.001
 YAML
 
-solverDict "equationOfState:
-  pressureDegree: 0" | broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'"
+broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'" < <(solverDict "equationOfState:
+  pressureDegree: 0")
 
-solverDict "tensileCorrection:
-  stabilityNegativeFactor: -0.2" | broken solverNegativeTensileFactor wcsphSolver system/sphDict 10 "expected a number that is not negative, found '-0.2'"
+broken solverNegativeTensileFactor wcsphSolver system/sphDict 10 "expected a number that is not negative, found '-0.2'" < <(solverDict "tensileCorrection:
+  stabilityNegativeFactor: -0.2")
 
-solverDict "time:
-  endTime: 0.002" | broken solverDuplicateTime wcsphSolver system/sphDict 9 "appears twice (first on line 6)"
+broken solverDuplicateTime wcsphSolver system/sphDict 9 "appears twice (first on line 6)" < <(solverDict "time:
+  endTime: 0.002")
 
 PREPARE='rm 0/particles.vtp' \
 broken solverMissingParticles wcsphSolver 0/particles.vtp - "the particle file does not exist" <<'YAML'
