@@ -2,3 +2,7 @@
 add_executable(neighbourSearch neighbourSearch.cpp)
 target_link_libraries(neighbourSearch PRIVATE sluice::particles)
 sluice_set_warnings(neighbourSearch)
+
+add_executable(wcsphDamBreak3D wcsphDamBreak3D.cpp)
+target_link_libraries(wcsphDamBreak3D PRIVATE sluice::solvers)
+sluice_set_warnings(wcsphDamBreak3D)

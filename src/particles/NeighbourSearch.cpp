@@ -141,8 +141,8 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
 
 template <int Dim>
 std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi,
-                                                    std::vector<Index>& buffer,
-                                                    std::size_t count) const {
+                                                    std::vector<Index>& buffer, std::size_t count,
+                                                    bool onlyActive) const {
     const auto c = cellCoordinates(xi);
     // Rows of cells along x are contiguous in the cell order, so the three cells of a stencil
     // row are one range of sorted particles (three ranges where x wraps around). Every
@@ -156,11 +156,21 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
         const std::size_t* index = sortedIndex_.data();
         const Vec* x = sortedPosition_.data();
         std::size_t k = count;
-        for (std::size_t s = first; s < last; ++s) {
-            const std::size_t j = index[s];
-            out[k] = static_cast<Index>(j);
-            const bool near = separation(xi, x[s]).squaredNorm() < radius2_;
-            k += static_cast<std::size_t>(near & (j != i));
+        if (onlyActive) {
+            const std::uint8_t* active = sortedActive_.data();
+            for (std::size_t s = first; s < last; ++s) {
+                const std::size_t j = index[s];
+                out[k] = static_cast<Index>(j);
+                const bool near = separation(xi, x[s]).squaredNorm() < radius2_;
+                k += static_cast<std::size_t>(near & (j != i) & (active[s] != 0));
+            }
+        } else {
+            for (std::size_t s = first; s < last; ++s) {
+                const std::size_t j = index[s];
+                out[k] = static_cast<Index>(j);
+                const bool near = separation(xi, x[s]).squaredNorm() < radius2_;
+                k += static_cast<std::size_t>(near & (j != i));
+            }
         }
         count = k;
     };
@@ -205,6 +215,68 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
 template <int Dim>
 void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions) {
     build(positions);
+    fillLists(positions, false);
+}
+
+template <int Dim>
+void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions,
+                                          const std::vector<std::int32_t>& kind) {
+    build(positions);
+    const auto n = static_cast<std::ptrdiff_t>(positions.size());
+    active_.resize(positions.size());
+    sortedActive_.resize(positions.size());
+    cellActive_.assign(cellStart_.size() - 1, 0);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t s = 0; s < n; ++s) {
+        sortedActive_[s] = kind[sortedIndex_[s]] == 0 ? 1 : 0;
+        active_[s] = kind[s] == 0 ? 1 : 0;
+    }
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (active_[i] != 0) {
+            cellActive_[cellOfParticle_[i]] = 1;
+        }
+    }
+    fillLists(positions, true);
+}
+
+template <int Dim>
+bool NeighbourSearch<Dim>::activeNear(const Vec& xi) const {
+    const auto c = cellCoordinates(xi);
+    constexpr long w = cellsPerRadius;
+    std::array<long, Dim> cell = c;
+    const auto row = [&]() {
+        for (long dx = -w; dx <= w; ++dx) {
+            cell[0] = c[0] + dx;
+            const long lin = linearCell(cell);
+            if (lin >= 0 && cellActive_[lin] != 0) {
+                return true;
+            }
+        }
+        return false;
+    };
+    if constexpr (Dim == 2) {
+        for (long dy = -w; dy <= w; ++dy) {
+            cell[1] = c[1] + dy;
+            if (row()) {
+                return true;
+            }
+        }
+    } else {
+        for (long dz = -w; dz <= w; ++dz) {
+            for (long dy = -w; dy <= w; ++dy) {
+                cell[1] = c[1] + dy;
+                cell[2] = c[2] + dz;
+                if (row()) {
+                    return true;
+                }
+            }
+        }
+    }
+    return false;
+}
+
+template <int Dim>
+void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool useKinds) {
     const std::size_t n = positions.size();
     lists_.resize(n);
     threadBuffers_.resize(static_cast<std::size_t>(omp_get_max_threads()));
@@ -227,7 +299,10 @@ void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions) {
         for (std::size_t s = first; s < last; ++s) {
             const std::size_t i = sortedIndex_[s];
             offsets[s - first] = count;
-            count = collectNeighbours(i, positions[i], buffer, count);
+            const bool passive = useKinds && active_[i] == 0;
+            if (!passive || activeNear(positions[i])) {
+                count = collectNeighbours(i, positions[i], buffer, count, passive);
+            }
         }
         offsets[last - first] = count;
         for (std::size_t s = first; s < last; ++s) {

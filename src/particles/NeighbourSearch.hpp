@@ -47,6 +47,10 @@ public:
     void build(const std::vector<Vec>& positions);
     /// build(), then the neighbour lists of every particle.
     void findNeighbours(const std::vector<Vec>& positions);
+    /// build(), then the neighbour lists, where only particles of kind 0 (fluid) get every
+    /// neighbour: any other particle (a wall) lists only its kind-0 neighbours, and nothing
+    /// at all when no kind-0 particle is near, which spares the walls far from the fluid.
+    void findNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind);
 
     /// Neighbours j of particle i (j != i, distance < radius), after findNeighbours(); valid
     /// until the next findNeighbours().
@@ -85,10 +89,13 @@ public:
 private:
     std::array<long, Dim> cellCoordinates(const Vec& x) const;
     long linearCell(const std::array<long, Dim>& c) const;
-    /// Writes the neighbours of particle i into buffer[count ...], growing the buffer when
-    /// needed, and returns the new count.
+    /// Writes the neighbours of particle i into buffer[count ...] (only kind-0 ones when
+    /// `onlyActive`), growing the buffer when needed, and returns the new count.
     std::size_t collectNeighbours(std::size_t i, const Vec& xi, std::vector<Index>& buffer,
-                                  std::size_t count) const;
+                                  std::size_t count, bool onlyActive) const;
+    /// Whether a kind-0 particle is in a cell of the stencil around xi.
+    bool activeNear(const Vec& xi) const;
+    void fillLists(const std::vector<Vec>& positions, bool useKinds);
 
     struct List {
         const Index* begin = nullptr;
@@ -110,6 +117,9 @@ private:
     std::vector<std::size_t> cellStart_; ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
     std::vector<std::size_t> sortedIndex_;
     std::vector<Vec> sortedPosition_; ///< positions in cell order, for contiguous reads
+    std::vector<std::uint8_t> sortedActive_; ///< kind 0, in cell order (lists with kinds)
+    std::vector<std::uint8_t> cellActive_;   ///< the cell holds a kind-0 particle
+    std::vector<std::uint8_t> active_;       ///< kind 0, by particle
     std::vector<List> lists_;         ///< neighbours of i, inside one thread's buffer
     std::vector<std::vector<Index>> threadBuffers_; ///< each thread's block of lists
     std::vector<std::vector<std::size_t>> offsetScratch_;

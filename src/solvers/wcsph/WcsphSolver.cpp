@@ -236,7 +236,7 @@ void WcsphSolver<Dim, Kernel>::updateNeighbours() {
     set_.reorder(order);
     particles::applyOrder(acceleration_, scratchVec_, order);
     particles::applyOrder(densityRate_, scratchDouble_, order); // for output only
-    search_.findNeighbours(set_.position);
+    search_.findNeighbours(set_.position, set_.kind);
     stageTimes_.neighbours += millisecondsSince(t);
 }
 

@@ -49,6 +49,8 @@ public:
     const particles::ParticleSet<Dim>& particles() const { return set_; }
     const std::vector<Vec>& acceleration() const { return acceleration_; }
     const Kernel& kernel() const { return W_; }
+    /// Neighbour pairs of the last search (each pair once).
+    double pairCount() const { return 0.5 * static_cast<double>(search_.entryCount()); }
     double soundSpeed() const { return eos_.soundSpeed(); }
     /// Milliseconds spent in each stage so far.
     struct StageTimes {

@@ -218,3 +218,31 @@ TEST(NeighbourSearch, PointQueriesMatchBruteForce) {
         EXPECT_EQ(found, expected);
     }
 }
+
+TEST(NeighbourSearch, WallsListOnlyTheirFluidNeighbours) {
+    // Half the particles are walls (kind 1): a wall lists exactly its fluid neighbours, a fluid
+    // particle every neighbour.
+    const auto x = randomCloud<3>(2000, 1.0, 9);
+    std::vector<std::int32_t> kind(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        kind[i] = x[i].x() < 0.5 ? 0 : 1; // fluid on the left, walls on the right
+    }
+    NeighbourSearch<3> search(0.12);
+    search.findNeighbours(x, kind);
+    std::size_t wallsWithFluid = 0, wallsAlone = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        std::set<std::uint32_t> expected;
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            if (j != i && (x[i] - x[j]).norm() < 0.12 && (kind[i] == 0 || kind[j] == 0)) {
+                expected.insert(static_cast<std::uint32_t>(j));
+            }
+        }
+        const auto list = search.neighbours(i);
+        EXPECT_EQ(std::set<std::uint32_t>(list.begin(), list.end()), expected) << "particle " << i;
+        if (kind[i] == 1) {
+            (expected.empty() ? wallsAlone : wallsWithFluid) += 1;
+        }
+    }
+    EXPECT_GT(wallsWithFluid, 50u);
+    EXPECT_GT(wallsAlone, 50u);
+}

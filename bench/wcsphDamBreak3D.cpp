@@ -1,0 +1,124 @@
+// bench/wcsphDamBreak3D: the benchmark scene of doc/benchmark-scene.md with the WCSPH solver.
+//
+//   build/native/bin/wcsphDamBreak3D [n] [steps] [kernel]   (defaults: 30 40 both)
+//
+// Tank x in [-2, 2], y in [0, 3], z in [-0.5, 0.5] m, open at the top, 3 layers of wall
+// particles; water x in [-2, -1], y in [0, 2] at rest against the x = -2 wall; cubic lattice
+// dx = 1/n with fluid centres dx, 2 dx, ..., L - dx from the walls: (n-1)(2n-1)(n-1) fluid
+// particles (n = 30: 49 619; n = 47: 196 788). Tait gamma = 7, c0 = 10 sqrt(2 g H) = 62.6 m/s,
+// fixed dt = 0.4 dx / c0, Morris viscosity (nu = 1e-6), Fourtakas diffusion, Adami walls,
+// leapfrog. "like-for-like": cubic spline with h = dx (support 2 dx, as the peers' figures);
+// "default": Wendland C2 at h = 1.3 dx. Threads: OMP_NUM_THREADS. No output while stepping.
+
+#include "kernels/Kernels.hpp"
+#include "solvers/wcsph/WcsphSolver.hpp"
+
+#include <omp.h>
+#include <sys/resource.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+
+using namespace sluice;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+double peakMemoryMiB() {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
+solvers::CaseData<3> scene(int n, const std::string& kernel, double hOverDx) {
+    const double dx = 1.0 / n, g = 9.81, H = 2.0;
+    solvers::CaseData<3> c;
+    c.sph.dimensions = 3;
+    c.sph.kernel.type = kernel;
+    c.sph.kernel.smoothingLengthRatio = hOverDx;
+    c.soundSpeed = 10.0 * std::sqrt(2.0 * g * H);
+    c.sph.time.fixedDeltaT = 0.4 * dx / c.soundSpeed;
+    c.sph.time.endTime = 1.0;
+    c.fluid.gravity = Eigen::Vector3d(0.0, -g, 0.0);
+    c.particleSpacing = dx;
+    c.soundSpeedReason = "benchmark scene";
+    const eos::TaitEquationOfState tait(1000.0, c.soundSpeed, 7.0);
+    auto& set = c.start.particles;
+    const int layers = 3;
+    std::int64_t id = 0;
+    // Lattice i, j, k: x = -2 + i dx, y = j dx, z = -0.5 + k dx.
+    for (int k = -layers + 1; k <= n + layers - 1; ++k) {
+        for (int j = -layers + 1; j <= 3 * n; ++j) {
+            for (int i = -layers + 1; i <= 4 * n + layers - 1; ++i) {
+                const Eigen::Vector3d x(-2.0 + i * dx, j * dx, -0.5 + k * dx);
+                const bool wall = i <= 0 || i >= 4 * n || j <= 0 || k <= 0 || k >= n;
+                const bool water = i >= 1 && i <= n - 1 && j >= 1 && j <= 2 * n - 1 && k >= 1 && k <= n - 1;
+                if (wall) {
+                    set.add(x, Eigen::Vector3d::Zero(), 1000.0, 0.0, 1000.0 * dx * dx * dx,
+                            particles::Kind::wall, id++);
+                } else if (water) {
+                    const double p = 1000.0 * g * (H - x.y());
+                    const double rho = tait.density(p);
+                    set.add(x, Eigen::Vector3d::Zero(), rho, p, rho * dx * dx * dx,
+                            particles::Kind::fluid, id++);
+                }
+            }
+        }
+    }
+    return c;
+}
+
+template <class Kernel>
+void run(const char* label, int n, int steps, const std::string& kernel, double hOverDx) {
+    const auto t0 = Clock::now();
+    auto data = scene(n, kernel, hOverDx);
+    std::stringstream log;
+    wcsph::WcsphSolver<3, Kernel> solver(std::move(data), log);
+    const double startup = std::chrono::duration<double>(Clock::now() - t0).count();
+    const double dt = solver.stableTimeStep();
+    const auto before = solver.stageTimes();
+    const auto t1 = Clock::now();
+    for (int s = 0; s < steps; ++s) {
+        solver.advance(dt, solver.time() + dt);
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
+    const auto after = solver.stageTimes();
+    const double fluid = static_cast<double>(solver.fluidParticleCount());
+    const double perStep = 1e3 * wall / steps;
+    std::printf("%s: %s h/dx = %.1f, n = %d: %.0f fluid + %zu wall particles, %d threads, %d steps\n",
+                label, kernel.c_str(), hOverDx, n, fluid, solver.particleCount() - solver.fluidParticleCount(),
+                omp_get_max_threads(), steps);
+    std::printf("  fluid particle-steps/s %.3g   ms/step %.1f   start-up %.2f s\n",
+                fluid * steps / wall, perStep, startup);
+    std::printf("  pairs per step %.3g (%.1f per particle), pair interactions/s %.3g\n",
+                solver.pairCount(), solver.pairCount() / static_cast<double>(solver.particleCount()),
+                2.0 * solver.pairCount() * steps / wall);
+    std::printf("  ms/step: neighbours %.1f  density %.1f  walls+pressure %.1f  forces %.1f  "
+                "integration %.1f\n",
+                (after.neighbours - before.neighbours) / steps, (after.density - before.density) / steps,
+                (after.walls - before.walls) / steps, (after.forces - before.forces) / steps,
+                (after.integration - before.integration) / steps);
+    std::printf("  peak RSS %.0f MiB (%.0f bytes per particle), max speed after %d steps %.3g m/s\n",
+                peakMemoryMiB(), peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()),
+                steps, solver.report().maxSpeed);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const int n = argc > 1 ? std::atoi(argv[1]) : 30;
+    const int steps = argc > 2 ? std::atoi(argv[2]) : 40;
+    const std::string which = argc > 3 ? argv[3] : "both";
+    if (which == "both" || which == "likeForLike") {
+        run<kernels::CubicSpline<3>>("like-for-like", n, steps, "cubicSpline", 1.0);
+    }
+    if (which == "both" || which == "default") {
+        run<kernels::WendlandC2<3>>("default", n, steps, "wendlandC2", 1.3);
+    }
+    return 0;
+}
