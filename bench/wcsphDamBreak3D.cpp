@@ -57,7 +57,8 @@ solvers::CaseData<3> scene(int n, const std::string& kernel, double hOverDx) {
             for (int i = -layers + 1; i <= 4 * n + layers - 1; ++i) {
                 const Eigen::Vector3d x(-2.0 + i * dx, j * dx, -0.5 + k * dx);
                 const bool wall = i <= 0 || i >= 4 * n || j <= 0 || k <= 0 || k >= n;
-                const bool water = i >= 1 && i <= n - 1 && j >= 1 && j <= 2 * n - 1 && k >= 1 && k <= n - 1;
+                const bool water =
+                    i >= 1 && i <= n - 1 && j >= 1 && j <= 2 * n - 1 && k >= 1 && k <= n - 1;
                 if (wall) {
                     set.add(x, Eigen::Vector3d::Zero(), 1000.0, 0.0, 1000.0 * dx * dx * dx,
                             particles::Kind::wall, id++);
@@ -90,22 +91,26 @@ void run(const char* label, int n, int steps, const std::string& kernel, double 
     const auto after = solver.stageTimes();
     const double fluid = static_cast<double>(solver.fluidParticleCount());
     const double perStep = 1e3 * wall / steps;
-    std::printf("%s: %s h/dx = %.1f, n = %d: %.0f fluid + %zu wall particles, %d threads, %d steps\n",
-                label, kernel.c_str(), hOverDx, n, fluid, solver.particleCount() - solver.fluidParticleCount(),
-                omp_get_max_threads(), steps);
+    std::printf(
+        "%s: %s h/dx = %.1f, n = %d: %.0f fluid + %zu wall particles, %d threads, %d steps\n",
+        label, kernel.c_str(), hOverDx, n, fluid,
+        solver.particleCount() - solver.fluidParticleCount(), omp_get_max_threads(), steps);
     std::printf("  fluid particle-steps/s %.3g   ms/step %.1f   start-up %.2f s\n",
                 fluid * steps / wall, perStep, startup);
     std::printf("  pairs per step %.3g (%.1f per particle), pair interactions/s %.3g\n",
-                solver.pairCount(), solver.pairCount() / static_cast<double>(solver.particleCount()),
+                solver.pairCount(),
+                solver.pairCount() / static_cast<double>(solver.particleCount()),
                 2.0 * solver.pairCount() * steps / wall);
     std::printf("  ms/step: neighbours %.1f  density %.1f  walls+pressure %.1f  forces %.1f  "
                 "integration %.1f\n",
-                (after.neighbours - before.neighbours) / steps, (after.density - before.density) / steps,
-                (after.walls - before.walls) / steps, (after.forces - before.forces) / steps,
+                (after.neighbours - before.neighbours) / steps,
+                (after.density - before.density) / steps, (after.walls - before.walls) / steps,
+                (after.forces - before.forces) / steps,
                 (after.integration - before.integration) / steps);
-    std::printf("  peak RSS %.0f MiB (%.0f bytes per particle), max speed after %d steps %.3g m/s\n",
-                peakMemoryMiB(), peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()),
-                steps, solver.report().maxSpeed);
+    std::printf(
+        "  peak RSS %.0f MiB (%.0f bytes per particle), max speed after %d steps %.3g m/s\n",
+        peakMemoryMiB(), peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()),
+        steps, solver.report().maxSpeed);
 }
 
 } // namespace

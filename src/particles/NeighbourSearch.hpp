@@ -116,11 +116,11 @@ private:
     std::vector<long> cellOfParticle_;
     std::vector<std::size_t> cellStart_; ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
     std::vector<std::size_t> sortedIndex_;
-    std::vector<Vec> sortedPosition_; ///< positions in cell order, for contiguous reads
+    std::vector<Vec> sortedPosition_;        ///< positions in cell order, for contiguous reads
     std::vector<std::uint8_t> sortedActive_; ///< kind 0, in cell order (lists with kinds)
     std::vector<std::uint8_t> cellActive_;   ///< the cell holds a kind-0 particle
     std::vector<std::uint8_t> active_;       ///< kind 0, by particle
-    std::vector<List> lists_;         ///< neighbours of i, inside one thread's buffer
+    std::vector<List> lists_;                ///< neighbours of i, inside one thread's buffer
     std::vector<std::vector<Index>> threadBuffers_; ///< each thread's block of lists
     std::vector<std::vector<std::size_t>> offsetScratch_;
     std::size_t entries_ = 0;

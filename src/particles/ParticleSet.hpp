@@ -14,7 +14,8 @@ namespace sluice::particles {
 /// Permutes `field` so that the new element i is the old element order[i], through `scratch`
 /// (which keeps its capacity, so a permutation every step allocates nothing after the first).
 template <class T>
-void applyOrder(std::vector<T>& field, std::vector<T>& scratch, const std::vector<std::size_t>& order) {
+void applyOrder(std::vector<T>& field, std::vector<T>& scratch,
+                const std::vector<std::size_t>& order) {
     scratch.resize(field.size());
     const auto n = static_cast<std::ptrdiff_t>(field.size());
 #pragma omp parallel for schedule(static)

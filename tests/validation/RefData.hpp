@@ -39,8 +39,8 @@ inline std::map<std::string, std::vector<double>> readRefData(const std::string&
             continue;
         }
         for (std::size_t i = 0; i < header.size(); ++i) {
-            columns[header[i]].push_back(i < fields.size() && !fields[i].empty() ? std::stod(fields[i])
-                                                                                   : std::nan(""));
+            columns[header[i]].push_back(
+                i < fields.size() && !fields[i].empty() ? std::stod(fields[i]) : std::nan(""));
         }
     }
     return columns;

@@ -18,10 +18,10 @@ using namespace sluice;
 namespace {
 
 struct Result {
-    double bottomError;     ///< relative error of the bottom row's mean pressure
-    double worstRowError;   ///< largest relative error over the lower half
-    double maxPenetration;  ///< largest distance of a fluid particle beyond a wall surface [m]
-    double finalMaxSpeed;   ///< [m/s]
+    double bottomError;    ///< relative error of the bottom row's mean pressure
+    double worstRowError;  ///< largest relative error over the lower half
+    double maxPenetration; ///< largest distance of a fluid particle beyond a wall surface [m]
+    double finalMaxSpeed;  ///< [m/s]
 };
 
 Result runTank(const std::string& boundary) {
@@ -44,7 +44,8 @@ Result runTank(const std::string& boundary) {
             const auto& x = set.position[i];
             maxPenetration = std::max({maxPenetration, -x[0], x[0] - W, -x[1]});
             if (sample && t >= 1.0 - 1e-9 && std::abs(x[0] - 0.5 * W) < 0.1) {
-                const int row = std::clamp(static_cast<int>(std::lround(x[1] / dx - 0.5)), 0, rows - 1);
+                const int row =
+                    std::clamp(static_cast<int>(std::lround(x[1] / dx - 0.5)), 0, rows - 1);
                 sum[row] += set.pressure[i];
                 count[row] += 1.0;
             }

@@ -35,8 +35,9 @@ double poiseuille(double y, double t) {
 }
 
 struct Errors {
-    double early = 0, transient = 0, steady = 0;   ///< max |u - u_exact| / u_max at 0.0225, 0.1125, 1 s
-    double transientRms = 0;                       ///< RMS of the same at 0.1125 s
+    double early = 0, transient = 0,
+           steady = 0;       ///< max |u - u_exact| / u_max at 0.0225, 0.1125, 1 s
+    double transientRms = 0; ///< RMS of the same at 0.1125 s
 };
 
 /// A number in full, for a YAML value (std::to_string keeps 6 decimals: 1.25e-5 -> 0.000013).
@@ -52,9 +53,11 @@ Errors run(const std::string& model, int n, double hOverDx, int layers, double c
     const std::string box = "{min: [0, 0], max: [" + exact(length) + ", 0.001]}";
     c.set("system/particleDict", "particleSpacing", exact(dx));
     c.set("system/particleDict", "regions",
-          "[{name: water, kind: fluid, box: " + box + "}, {name: plates, kind: wall, boxWalls: "
-          "{min: [0, 0], max: [" + exact(length) + ", 0.001], layers: " +
-              std::to_string(layers) + ", open: [xmin, xmax]}}]");
+          "[{name: water, kind: fluid, box: " + box +
+              "}, {name: plates, kind: wall, boxWalls: "
+              "{min: [0, 0], max: [" +
+              exact(length) + ", 0.001], layers: " + std::to_string(layers) +
+              ", open: [xmin, xmax]}}]");
     c.set("system/sphDict", "domain.max", "[" + exact(length) + ", 1.1e-3]");
     c.set("system/sphDict", "kernel.smoothingLengthRatio", exact(hOverDx));
     c.set("system/sphDict", "viscosity.model", model);
@@ -86,10 +89,11 @@ Errors run(const std::string& model, int n, double hOverDx, int layers, double c
         }
     });
     EXPECT_EQ(rc, 0) << log.str();
-    std::printf("poiseuille2D %s, L/dx = %d, h/dx = %.1f: max error / u_max %.2f %% (t = 0.0225 s), "
-                "%.2f %% (0.1125 s, RMS %.3f %%), %.2f %% (1 s)\n",
-                model.c_str(), n, hOverDx, 100 * e.early, 100 * e.transient, 100 * e.transientRms,
-                100 * e.steady);
+    std::printf(
+        "poiseuille2D %s, L/dx = %d, h/dx = %.1f: max error / u_max %.2f %% (t = 0.0225 s), "
+        "%.2f %% (0.1125 s, RMS %.3f %%), %.2f %% (1 s)\n",
+        model.c_str(), n, hOverDx, 100 * e.early, 100 * e.transient, 100 * e.transientRms,
+        100 * e.steady);
     return e;
 }
 
@@ -106,7 +110,8 @@ void checkConvergence(const std::string& model, double hOverDx, int layers, doub
         const double ratio = static_cast<double>(resolutions[k]) / resolutions[k - 1];
         std::printf("poiseuille2D %s: observed order %.2f (steady max) and %.2f (transient RMS) "
                     "from L/dx = %d to %d\n",
-                    model.c_str(), std::log(errors[k - 1].steady / errors[k].steady) / std::log(ratio),
+                    model.c_str(),
+                    std::log(errors[k - 1].steady / errors[k].steady) / std::log(ratio),
                     std::log(errors[k - 1].transientRms / errors[k].transientRms) / std::log(ratio),
                     resolutions[k - 1], resolutions[k]);
         EXPECT_LT(errors[k].transientRms, errors[k - 1].transientRms);

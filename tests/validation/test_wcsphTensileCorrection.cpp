@@ -32,14 +32,13 @@ tensileCorrection: {stabilityDegree: 4, stabilityNegativeFactor: )" +
                                 std::to_string(negativeFactor) + R"(, stabilityPositiveFactor: 0}
 time: {endTime: 0.5, writeInterval: 0.05}
 )";
-    validation::ValidationCase c("tensile" + std::to_string(negativeFactor),
-                                 {{"system/sphDict", sphDict},
-                                  {"system/particleDict",
-                                   "dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
-                                   "  - {name: water, box: {min: [0, 0], max: [0.3, 0.3]}}\n"},
-                                  {"constant/fluidProperties",
-                                   "density: 1000\nkinematicViscosity: 1.0e-6\nsoundSpeed: 10\n"
-                                   "gravity: [0, 0]\n"}});
+    validation::ValidationCase c(
+        "tensile" + std::to_string(negativeFactor),
+        {{"system/sphDict", sphDict},
+         {"system/particleDict", "dimensions: 2\nparticleSpacing: 0.01\nregions:\n"
+                                 "  - {name: water, box: {min: [0, 0], max: [0.3, 0.3]}}\n"},
+         {"constant/fluidProperties", "density: 1000\nkinematicViscosity: 1.0e-6\nsoundSpeed: 10\n"
+                                      "gravity: [0, 0]\n"}});
     c.generate<2>();
     // Stretch the fluid: density 0.995 rho0 everywhere, positions jittered by 1 % of dx.
     const auto file = c.dir() / "0" / "particles.vtp";
@@ -54,7 +53,8 @@ time: {endTime: 0.5, writeInterval: 0.05}
 
     std::stringstream log;
     wcsph::WcsphSolver<2, kernels::CubicSpline<2>> solver(c.load<2>(), log);
-    particles::PeriodicDomain<2> box{Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.3), {true, true}};
+    particles::PeriodicDomain<2> box{
+        Eigen::Vector2d::Zero(), Eigen::Vector2d(0.3, 0.3), {true, true}};
     double smallest = 1.0;
     const int rc = validation::run(solver, 0.5, 0.05, log, [&](double, bool) {
         const auto& x = solver.particles().position;

@@ -1,8 +1,8 @@
 // wcsphSolver: weakly compressible SPH on a Sluice case (src/solvers/wcsph/WcsphSolver.hpp).
 
+#include "solvers/wcsph/WcsphSolver.hpp"
 #include "core/Application.hpp"
 #include "solvers/common/runSolver.hpp"
-#include "solvers/wcsph/WcsphSolver.hpp"
 
 int main(int argc, char** argv) {
     using namespace sluice;

@@ -43,15 +43,17 @@ public:
                 }
                 const Vec rwf = s.search.separation(set.position[w], set.position[f]);
                 const Vec gradW = W.F(rwf.norm()) * rwf;
-                rate += ContinuityEquation::pair(set.mass[f], Vec(set.velocity[w] - set.velocity[f]),
-                                                 gradW);
+                rate += ContinuityEquation::pair(set.mass[f],
+                                                 Vec(set.velocity[w] - set.velocity[f]), gradW);
             }
             set.density[w] = std::max(set.density[w] + s.dt * rate, s.eos.restDensity());
             set.pressure[w] = s.eos.pressure(set.density[w]);
             s.viscousVelocity[w] = set.velocity[w];
         }
     }
-    bool wallDensityIsState() const override { return true; }
+    bool wallDensityIsState() const override {
+        return true;
+    }
 };
 
 } // namespace sluice::models

@@ -22,12 +22,12 @@ namespace sluice::models {
 template <int Dim>
 struct WallState {
     using Vec = Eigen::Matrix<double, Dim, 1>;
-    particles::ParticleSet<Dim>& particles;          ///< walls' density and pressure are set
-    std::vector<Vec>& viscousVelocity;               ///< set for walls [m/s]
-    const particles::NeighbourSearch<Dim>& search;   ///< lists of the current positions
+    particles::ParticleSet<Dim>& particles;        ///< walls' density and pressure are set
+    std::vector<Vec>& viscousVelocity;             ///< set for walls [m/s]
+    const particles::NeighbourSearch<Dim>& search; ///< lists of the current positions
     const eos::TaitEquationOfState& eos;
-    Vec gravity;                                     ///< [m/s^2]
-    double dt;                                       ///< the step being taken [s]
+    Vec gravity; ///< [m/s^2]
+    double dt;   ///< the step being taken [s]
 };
 
 template <int Dim, class Kernel>

@@ -16,8 +16,8 @@ io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
     io::SphDict sph = io::readSphDict(file);
     if (sph.solver != solver) {
         const auto dict = core::Dictionary::fromFile(file);
-        dict.failWith("solver", "this case is for the " + sph.solver + " solver; run " + sph.solver +
-                                    "Solver on it (or set solver: " + solver + ")");
+        dict.failWith("solver", "this case is for the " + sph.solver + " solver; run " +
+                                    sph.solver + "Solver on it (or set solver: " + solver + ")");
     }
     return sph;
 }
@@ -66,7 +66,8 @@ CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
             continue;
         }
         ++fluidCount;
-        const double height = g > 0.0 ? -c.fluid.gravity.template head<Dim>().dot(set.position[i]) / g : 0.0;
+        const double height =
+            g > 0.0 ? -c.fluid.gravity.template head<Dim>().dot(set.position[i]) / g : 0.0;
         low = std::min(low, height);
         high = std::max(high, height);
         maxSpeed = std::max(maxSpeed, set.velocity[i].norm());

@@ -21,12 +21,12 @@ struct CaseData {
     std::filesystem::path caseDir;
     io::SphDict sph;
     io::FluidProperties fluid;
-    io::ParticleFile<Dim> start;   ///< particles, time and extras of the start time
+    io::ParticleFile<Dim> start; ///< particles, time and extras of the start time
     std::filesystem::path startFile;
-    double particleSpacing = 0.0;  ///< dx [m]
-    double soundSpeed = 0.0;       ///< c0 [m/s]
-    std::string soundSpeedReason;  ///< for the log
-    bool restarted = false;        ///< started from a time directory other than 0/ at t = 0
+    double particleSpacing = 0.0; ///< dx [m]
+    double soundSpeed = 0.0;      ///< c0 [m/s]
+    std::string soundSpeedReason; ///< for the log
+    bool restarted = false;       ///< started from a time directory other than 0/ at t = 0
 };
 
 template <int Dim>

@@ -89,8 +89,8 @@ std::optional<std::string> diagnoseFluid(const particles::ParticleSet<Dim>& set,
         } else if ((x.array() < box.min.array()).any() || (x.array() > box.max.array()).any()) {
             what = "it left the domain";
         } else if (std::abs(set.density[i] / rho0 - 1.0) > 1.0) {
-            what = "density error " + core::formatNumber(100.0 * std::abs(set.density[i] / rho0 - 1.0)) +
-                   " %";
+            what = "density error " +
+                   core::formatNumber(100.0 * std::abs(set.density[i] / rho0 - 1.0)) + " %";
         }
         if (what.empty()) {
             continue;
@@ -100,8 +100,8 @@ std::optional<std::string> diagnoseFluid(const particles::ParticleSet<Dim>& set,
         for (int k = 0; k < Dim; ++k) {
             position += (k ? ", " : "") + core::formatNumber(x[k]);
         }
-        found += std::string(found.empty() ? "" : "; ") + "particle id " + std::to_string(set.id[i]) +
-                 " at (" + position + ") m: " + what;
+        found += std::string(found.empty() ? "" : "; ") + "particle id " +
+                 std::to_string(set.id[i]) + " at (" + position + ") m: " + what;
     }
     if (found.empty()) {
         return std::nullopt;

@@ -14,7 +14,9 @@ namespace {
 
 volatile std::sig_atomic_t pendingSignal = 0;
 
-extern "C" void onSignal(int signo) { pendingSignal = signo; }
+extern "C" void onSignal(int signo) {
+    pendingSignal = signo;
+}
 
 std::string format(const char* fmt, double value) {
     char buffer[64];
@@ -26,7 +28,9 @@ using Clock = std::chrono::steady_clock;
 
 } // namespace
 
-int receivedSignal() { return pendingSignal; }
+int receivedSignal() {
+    return pendingSignal;
+}
 
 int runTimeLoop(StepSolver& solver, const RunSettings& settings,
                 const std::filesystem::path& caseDir, std::ostream& log) {
@@ -38,21 +42,23 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
     const double startTime = solver.time();
     const auto wallStart = Clock::now();
     auto lastProgress = wallStart;
-    const auto elapsed = [&] { return std::chrono::duration<double>(Clock::now() - wallStart).count(); };
+    const auto elapsed = [&] {
+        return std::chrono::duration<double>(Clock::now() - wallStart).count();
+    };
     long steps = 0;
     double dtSum = 0.0;
 
-    log << "Starting time loop at t = " << core::formatNumber(startTime) << " s to endTime = "
-        << core::formatNumber(settings.endTime) << " s\n";
+    log << "Starting time loop at t = " << core::formatNumber(startTime)
+        << " s to endTime = " << core::formatNumber(settings.endTime) << " s\n";
 
     while (solver.time() < settings.endTime * (1.0 - 1e-12)) {
         if (pendingSignal != 0) {
             if (settings.writeTimeDirectories) {
                 solver.write(caseDir);
             }
-            log << "\nSignal " << pendingSignal << " received: wrote the state at t = "
-                << core::formatNumber(solver.time()) << " s to " << core::timeName(solver.time())
-                << "/ and stopped.\n";
+            log << "\nSignal " << pendingSignal
+                << " received: wrote the state at t = " << core::formatNumber(solver.time())
+                << " s to " << core::timeName(solver.time()) << "/ and stopped.\n";
             log.flush();
             return 128 + pendingSignal;
         }
@@ -75,20 +81,20 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
                 solver.writeGoodState(caseDir);
             }
             log.flush();
-            std::cerr << "Error: the simulation blew up in the step from t = " << core::formatNumber(t)
-                      << " s to " << core::formatNumber(newTime) << " s: " << *bad
-                      << "\nThe last good state (t = " << core::formatNumber(t) << " s) is in "
-                      << (caseDir / core::timeName(t)).string() << "/\n";
+            std::cerr << "Error: the simulation blew up in the step from t = "
+                      << core::formatNumber(t) << " s to " << core::formatNumber(newTime)
+                      << " s: " << *bad << "\nThe last good state (t = " << core::formatNumber(t)
+                      << " s) is in " << (caseDir / core::timeName(t)).string() << "/\n";
             return 2;
         }
 
         const StepReport r = solver.report();
         if (settings.logEveryStep) {
             log << "Time = " << core::formatNumber(newTime) << "  deltaT = " << format("%.3g", dt)
-                << "  particles = " << solver.particleCount() << "  maxSpeed = "
-                << format("%.3g", r.maxSpeed) << " m/s  densityError = "
-                << format("%.2g", 100.0 * r.meanDensityError) << " % (max "
-                << format("%.2g", 100.0 * r.maxDensityError) << " %)" << r.extra
+                << "  particles = " << solver.particleCount()
+                << "  maxSpeed = " << format("%.3g", r.maxSpeed)
+                << " m/s  densityError = " << format("%.2g", 100.0 * r.meanDensityError)
+                << " % (max " << format("%.2g", 100.0 * r.maxDensityError) << " %)" << r.extra
                 << "  ExecutionTime = " << format("%.1f", elapsed()) << " s\n";
         }
         const bool writeTime = schedule.isWriteTime(newTime);
@@ -100,13 +106,15 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
             settings.observer(newTime, writeTime);
         }
         const auto now = Clock::now();
-        if (std::chrono::duration<double>(now - lastProgress).count() >= settings.progressInterval) {
+        if (std::chrono::duration<double>(now - lastProgress).count() >=
+            settings.progressInterval) {
             lastProgress = now;
             const double fraction = (newTime - startTime) / (settings.endTime - startTime);
             const double spent = elapsed();
-            log << "Progress: " << format("%.1f", 100.0 * fraction) << " % (t = "
-                << core::formatNumber(newTime) << " of " << core::formatNumber(settings.endTime)
-                << " s), elapsed " << format("%.0f", spent) << " s, remaining about "
+            log << "Progress: " << format("%.1f", 100.0 * fraction)
+                << " % (t = " << core::formatNumber(newTime) << " of "
+                << core::formatNumber(settings.endTime) << " s), elapsed " << format("%.0f", spent)
+                << " s, remaining about "
                 << format("%.0f", fraction > 0.0 ? spent * (1.0 - fraction) / fraction : 0.0)
                 << " s\n";
             log.flush();

@@ -16,8 +16,8 @@
 namespace sluice::solvers {
 
 struct RunSettings {
-    double endTime = 1.0;       ///< [s]
-    double writeInterval = 0.05; ///< [s]
+    double endTime = 1.0;          ///< [s]
+    double writeInterval = 0.05;   ///< [s]
     double progressInterval = 5.0; ///< wall-clock seconds between progress lines
     bool logEveryStep = true;
     bool writeTimeDirectories = true; ///< false: write nothing (tests that only observe)

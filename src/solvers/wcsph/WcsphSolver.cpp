@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 namespace {
 
 /// An InputError at `section.key` of the sphDict file, with its line.
-[[noreturn]] void failAt(const std::string& file, const std::string& section, const std::string& key,
-                         const std::string& message) {
+[[noreturn]] void failAt(const std::string& file, const std::string& section,
+                         const std::string& key, const std::string& message) {
     const auto dict = core::Dictionary::fromFile(file);
     dict.subDictOrEmpty(section).failWith(key, message);
 }
@@ -58,8 +58,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
            data.sph.equationOfState.backgroundPressure)
     , tensile_(data.sph.tensileCorrection.stabilityDegree,
                data.sph.tensileCorrection.stabilityPositiveFactor,
-               data.sph.tensileCorrection.stabilityNegativeFactor,
-               W_.W(data.particleSpacing))
+               data.sph.tensileCorrection.stabilityNegativeFactor, W_.W(data.particleSpacing))
     , scheme_(data.sph.integrator.type == "symplecticEuler" ? integration::Scheme::symplecticEuler
                                                             : integration::Scheme::leapfrog)
     , viscosityModel_(data.sph.viscosity.model)
@@ -115,7 +114,8 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     // The particles were written in cell order, so this leaves their order as it is and
     // gives the neighbour lists the first density update needs.
     updateNeighbours();
-    if (data.restarted && a && r && a->components == 3 && rate != data.start.extras.fieldValues.end()) {
+    if (data.restarted && a && r && a->components == 3 &&
+        rate != data.start.extras.fieldValues.end()) {
         // Continue from the acceleration the last step left, bit for bit.
         for (std::size_t i = 0; i < n; ++i) {
             for (int k = 0; k < Dim; ++k) {
@@ -139,12 +139,13 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         << "  equation of state: Tait, gamma = " << core::formatNumber(eos_.pressureDegree())
         << ", backgroundPressure = " << core::formatNumber(eos_.backgroundPressure()) << " Pa\n"
         << "  viscosity " << viscosityModel_ << " (nu = " << core::formatNumber(nu_)
-        << " m^2/s), density diffusion " << diffusionModel_ << " (delta = "
-        << core::formatNumber(delta_) << "), walls " << wallType << ", tensile correction "
-        << (tensile_.enabled() ? "on" : "off") << ", integrator " << sph.integrator.type << "\n";
+        << " m^2/s), density diffusion " << diffusionModel_
+        << " (delta = " << core::formatNumber(delta_) << "), walls " << wallType
+        << ", tensile correction " << (tensile_.enabled() ? "on" : "off") << ", integrator "
+        << sph.integrator.type << "\n";
     if (data.restarted) {
-        log << "  restarted from " << data.startFile.string() << " at t = "
-            << core::formatNumber(time_) << " s\n";
+        log << "  restarted from " << data.startFile.string()
+            << " at t = " << core::formatNumber(time_) << " s\n";
     }
 }
 
@@ -209,10 +210,10 @@ void WcsphSolver<Dim, Kernel>::updateDensity(double dt) {
     const DiffusionParameters p{2.0 * delta_ * h_ * c0, eta2_, eos_.restDensity() / (c0 * c0)};
     if (diffusionModel_ == "fourtakas") {
         computeDensityRate<Dim, Kernel, models::FourtakasDiffusion>(set_, search_, W_, p, gravity_,
-                                                                   densityRate_);
+                                                                    densityRate_);
     } else if (diffusionModel_ == "molteniColagrossi") {
-        computeDensityRate<Dim, Kernel, models::MolteniColagrossiDiffusion>(
-            set_, search_, W_, p, gravity_, densityRate_);
+        computeDensityRate<Dim, Kernel, models::MolteniColagrossiDiffusion>(set_, search_, W_, p,
+                                                                            gravity_, densityRate_);
     } else {
         computeDensityRate<Dim, Kernel, NoDiffusion>(set_, search_, W_, p, gravity_, densityRate_);
     }
@@ -327,8 +328,9 @@ void WcsphSolver<Dim, Kernel>::keepGoodState() {
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
-    io::writeTimeDirectory<Dim>(caseDir, good_.time, good_.set, dx_,
-                                extras(good_.acceleration, good_.densityRate, good_.maxViscousRate));
+    io::writeTimeDirectory<Dim>(
+        caseDir, good_.time, good_.set, dx_,
+        extras(good_.acceleration, good_.densityRate, good_.maxViscousRate));
 }
 
 namespace {
@@ -341,7 +343,8 @@ std::unique_ptr<solvers::StepSolver> create(solvers::CaseData<Dim> data, std::os
     case kernels::KernelType::wendlandC2:
         return std::make_unique<WcsphSolver<Dim, kernels::WendlandC2<Dim>>>(std::move(data), log);
     case kernels::KernelType::quinticSpline:
-        return std::make_unique<WcsphSolver<Dim, kernels::QuinticSpline<Dim>>>(std::move(data), log);
+        return std::make_unique<WcsphSolver<Dim, kernels::QuinticSpline<Dim>>>(std::move(data),
+                                                                               log);
     }
     throw std::logic_error("unhandled kernel type");
 }

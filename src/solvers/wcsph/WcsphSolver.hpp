@@ -9,11 +9,11 @@
 //   kick(dt/2); updateDensity(dt); drift(dt); updateNeighbours(); computeFluidPressure();
 //   updateWalls(dt); computeAcceleration(); kick(dt/2);
 
+#include "integration/Leapfrog.hpp"
 #include "kernels/Kernels.hpp"
 #include "models/boundary/WallTreatment.hpp"
 #include "models/eos/TaitEquationOfState.hpp"
 #include "models/pressure/MonaghanTensileCorrection.hpp"
-#include "integration/Leapfrog.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "solvers/common/CaseSetup.hpp"
 #include "solvers/common/Diagnostics.hpp"
@@ -37,7 +37,9 @@ public:
     std::size_t fluidParticleCount() const override { return fluidCount_; }
     double stableTimeStep() const override;
     void advance(double dt, double newTime) override;
-    solvers::StepReport report() const override { return solvers::fluidReport(set_, eos_.restDensity()); }
+    solvers::StepReport report() const override {
+        return solvers::fluidReport(set_, eos_.restDensity());
+    }
     void write(const std::filesystem::path& caseDir) const override;
     void keepGoodState() override;
     void writeGoodState(const std::filesystem::path& caseDir) const override;
@@ -79,11 +81,11 @@ private:
                       double maxViscousRate) const;
 
     particles::ParticleSet<Dim> set_;
-    std::vector<Vec> acceleration_;        ///< dv/dt at the end of the last step [m/s^2]
-    std::vector<double> densityRate_;      ///< drho/dt of the last step (for output)
-    std::vector<Vec> viscousVelocity_;     ///< what the viscous terms see of each particle
-    std::vector<double> pOverRho2_;        ///< P / rho^2, P absolute
-    std::vector<double> tensileR_;         ///< R_a (Eq. 3-17)
+    std::vector<Vec> acceleration_;    ///< dv/dt at the end of the last step [m/s^2]
+    std::vector<double> densityRate_;  ///< drho/dt of the last step (for output)
+    std::vector<Vec> viscousVelocity_; ///< what the viscous terms see of each particle
+    std::vector<double> pOverRho2_;    ///< P / rho^2, P absolute
+    std::vector<double> tensileR_;     ///< R_a (Eq. 3-17)
     std::vector<Vec> scratchVec_;
     std::vector<double> scratchDouble_;
     Snapshot good_;
@@ -100,11 +102,11 @@ private:
     Vec gravity_;
     solvers::AllowedBox<Dim> allowed_;
 
-    double dx_;            ///< [m]
-    double h_;             ///< [m]
-    double mu_;            ///< dynamic viscosity [Pa s]
-    double nu_;            ///< kinematic viscosity [m^2/s]
-    double eta2_;          ///< [m^2]
+    double dx_;   ///< [m]
+    double h_;    ///< [m]
+    double mu_;   ///< dynamic viscosity [Pa s]
+    double nu_;   ///< kinematic viscosity [m^2/s]
+    double eta2_; ///< [m^2]
     double clearyFactor_;
     double viscousStiffness_ = 1.0; ///< explicit-viscous step is 0.125 h^2 / (nu * this)
     double delta_;

@@ -3,7 +3,8 @@
 // density-diffusion term,
 //
 //   d rho_a/dt = sum_b m_b v_ab . grad_a W_ab
-//              + 2 delta h c0 sum_{b fluid} D_ab (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) m_b / rho_b
+//              + 2 delta h c0 sum_{b fluid} D_ab (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) m_b /
+//              rho_b
 //
 // with D_ab the Diffusion model's density difference. The integrators call it with the velocity
 // after the first kick (see integration/Leapfrog.hpp), which is what makes the density
@@ -25,9 +26,9 @@ namespace sluice::wcsph {
 struct NoDiffusion {};
 
 struct DiffusionParameters {
-    double scale;        ///< 2 delta h c0 [m^2/s]
-    double eta2;         ///< eta^2 [m^2]
-    double rho0OverC02;  ///< rho0 / c0^2 [kg s^2/m^5]
+    double scale;       ///< 2 delta h c0 [m^2/s]
+    double eta2;        ///< eta^2 [m^2]
+    double rho0OverC02; ///< rho0 / c0^2 [kg s^2/m^5]
 };
 
 template <int Dim, class Kernel, class Diffusion>

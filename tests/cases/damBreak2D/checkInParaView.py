@@ -66,9 +66,16 @@ for label, path in (("vtp", os.path.join(case, "0", "particles.vtp")), ("pvd", o
         failures.append(f"{label}: {data.GetNumberOfCells()} cells, expected one vertex per particle")
     if label == "pvd":
         steps = list(reader.TimestepValues) if hasattr(reader.TimestepValues, "__len__") else [reader.TimestepValues]
-        print(f"pvd: time steps {steps}")
-        if steps != [0.0]:
-            failures.append(f"pvd: time steps {steps}, expected [0.0]")
+        written = sorted(float(d) for d in os.listdir(case)
+                         if os.path.isfile(os.path.join(case, d, "particles.vtp")))
+        print(f"pvd: time steps {steps}, time directories {written}")
+        if [round(s, 9) for s in steps] != [round(w, 9) for w in written] or len(written) < 2:
+            failures.append(f"pvd: time steps {steps}, expected the time directories {written}")
+        for t in steps:
+            UpdatePipeline(time=t, proxy=reader)
+            n = servermanager.Fetch(reader).GetNumberOfPoints()
+            if n != total:
+                failures.append(f"pvd: {n} points at t = {t}, expected {total}")
 
 if failures:
     print("FAILED:\n  " + "\n  ".join(failures))
