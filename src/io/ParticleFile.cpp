@@ -271,19 +271,19 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
     }
 
     for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
-        vtkDataArray* array = pd->GetArray(a);
-        const std::string arrayName = array && array->GetName() ? array->GetName() : "";
-        if (array == nullptr || arrayName.empty() || arrayName == "velocity" ||
+        vtkDataArray* source = pd->GetArray(a);
+        const std::string arrayName = source && source->GetName() ? source->GetName() : "";
+        if (source == nullptr || arrayName.empty() || arrayName == "velocity" ||
             arrayName == "density" || arrayName == "pressure" || arrayName == "mass" ||
             arrayName == "kind" || arrayName == "id") {
             continue;
         }
-        ExtraArray extra{arrayName, array->GetNumberOfComponents(), {}};
+        ExtraArray extra{arrayName, source->GetNumberOfComponents(), {}};
         extra.values.resize(static_cast<std::size_t>(n * extra.components));
         for (vtkIdType i = 0; i < n; ++i) {
             for (int c = 0; c < extra.components; ++c) {
                 extra.values[static_cast<std::size_t>(i * extra.components + c)] =
-                    array->GetComponent(i, c);
+                    source->GetComponent(i, c);
             }
         }
         out.extras.arrays.push_back(std::move(extra));
@@ -291,12 +291,12 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
 
     vtkFieldData* fd = poly->GetFieldData();
     for (int a = 0; fd && a < fd->GetNumberOfArrays(); ++a) {
-        vtkDataArray* array = fd->GetArray(a);
-        if (array == nullptr || array->GetName() == nullptr || array->GetNumberOfTuples() < 1) {
+        vtkDataArray* source = fd->GetArray(a);
+        if (source == nullptr || source->GetName() == nullptr || source->GetNumberOfTuples() < 1) {
             continue;
         }
-        const std::string key = array->GetName();
-        const double value = array->GetComponent(0, 0);
+        const std::string key = source->GetName();
+        const double value = source->GetComponent(0, 0);
         if (key == "TimeValue") {
             out.time = value;
         } else if (key == "particleSpacing") {
