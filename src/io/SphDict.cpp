@@ -97,7 +97,9 @@ SphDict readSphDict(const std::filesystem::path& file) {
     v.model = visc.getChoiceOr("model", {"morris", "cleary", "none"}, v.model);
     v.minimumDistanceFactor = visc.getOr<double>("minimumDistanceFactor", v.minimumDistanceFactor,
                                                  core::inOpenRange(0.0, 1.0));
-    v.clearyFactor = visc.getOr<double>("clearyFactor", v.clearyFactor, core::positive<double>());
+    if (visc.has("clearyFactor")) {
+        v.clearyFactor = visc.get<double>("clearyFactor", core::positive<double>());
+    }
     v.solution = visc.getChoiceOr("solution", {"explicit", "implicit"}, v.solution);
     const auto implicit = visc.subDictOrEmpty("implicit");
     implicit.warnUnknownKeys({"tolerance", "maxIterations"});

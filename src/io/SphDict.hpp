@@ -46,7 +46,7 @@ struct SphDict {
     struct Viscosity {
         std::string model = "morris";        ///< morris | cleary | none
         double minimumDistanceFactor = 0.01; ///< eta^2 = factor dx^2 (Eq. 3-21)
-        double clearyFactor = 4.963;         ///< xi (Eq. 3-20)
+        std::optional<double> clearyFactor;  ///< xi (Eq. 3-20); default defaultClearyFactor(d)
         std::string solution = "explicit";   ///< explicit | implicit
         double implicitTolerance = 1.0e-6;
         int implicitMaxIterations = 200;
@@ -84,6 +84,10 @@ struct SphDict {
         double absoluteTolerance = 1.0e-8;
     } integrator;
 };
+
+/// The default xi of Eq. 3-20 at h/dx = 1.3: 4.963 in 2D (Cleary 1998), 5.8 in 3D (calibrated
+/// with the 3D Poiseuille flow: 4.963 left the profile 17 % fast, 5.8 within 0.8 %).
+inline double defaultClearyFactor(int dimensions) { return dimensions == 3 ? 5.8 : 4.963; }
 
 /// Reads and checks system/sphDict; problems are core::InputError, unknown keys warnings.
 SphDict readSphDict(const std::filesystem::path& file);

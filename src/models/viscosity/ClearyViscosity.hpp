@@ -5,16 +5,18 @@
 //   a^v_a = sum_b m_b xi / (rho_a rho_b) 4 mu_a mu_b / (mu_a + mu_b)
 //                 (v_ab . r_ab) / (r_ab^2 + eta^2) grad_a W_ab                      [m/s^2]
 //
-// xi = clearyFactor (default 4.963, Cleary's 2D value), eta^2 = minimumDistanceFactor dx^2
-// (Eq. 3-21). For one fluid 4 mu_a mu_b / (mu_a + mu_b) = 2 mu. A Taylor expansion gives
-// xi = d + 2 (4 in 2D, 5 in 3D) in the continuum limit; on a lattice at h/dx = 1.3 the
-// effective value is about 5.0 in 2D and 5.8 in 3D (formulation §2.10). The Poiseuille
-// validation calibrates it.
+// xi = clearyFactor, eta^2 = minimumDistanceFactor dx^2 (Eq. 3-21). For one fluid
+// 4 mu_a mu_b / (mu_a + mu_b) = 2 mu. A Taylor expansion gives xi = d + 2 (4 in 2D, 5 in 3D) in
+// the continuum limit; on a lattice at h/dx = 1.3 the effective value is about 5.0 in 2D and
+// 5.8 in 3D (formulation §2.10). Defaults (io::defaultClearyFactor), calibrated against
+// Poiseuille flow at h/dx = 1.3 (tests/validation/test_wcsphPoiseuille.cpp): 4.963 in 2D
+// (Cleary's value; steady profile within 0.3 % of u_max) and 5.8 in 3D (4.963 left it 17 %
+// fast). At larger h/dx the right value falls towards d + 2 (about 4.2 in 2D at h/dx = 2).
 //
 // Example specification (system/sphDict):
 //   viscosity:
 //     model: cleary
-//     clearyFactor: 4.963
+//     clearyFactor: 4.963       # default: 4.963 in 2D, 5.8 in 3D
 //     minimumDistanceFactor: 0.01
 //
 // Reference: P.W. Cleary (1998), Modelling confined multi-material heat and mass flows using

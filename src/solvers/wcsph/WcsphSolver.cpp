@@ -70,7 +70,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , mu_(data.fluid.dynamicViscosity())
     , nu_(data.fluid.kinematicViscosity)
     , eta2_(data.sph.viscosity.minimumDistanceFactor * data.particleSpacing * data.particleSpacing)
-    , clearyFactor_(data.sph.viscosity.clearyFactor)
+    , clearyFactor_(data.sph.viscosity.clearyFactor.value_or(io::defaultClearyFactor(Dim)))
     , delta_(data.sph.densityDiffusion.delta)
     , courant_(data.sph.time.courantNumber)
     , maxDeltaT_(data.sph.time.maxDeltaT)

@@ -121,6 +121,7 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(annotated.viscosity.model, defaults.viscosity.model);
     EXPECT_EQ(annotated.viscosity.minimumDistanceFactor, defaults.viscosity.minimumDistanceFactor);
     EXPECT_EQ(annotated.viscosity.clearyFactor, defaults.viscosity.clearyFactor);
+    EXPECT_EQ(io::defaultClearyFactor(2), 4.963);
     EXPECT_EQ(annotated.viscosity.solution, defaults.viscosity.solution);
     EXPECT_EQ(annotated.viscosity.implicitTolerance, defaults.viscosity.implicitTolerance);
     EXPECT_EQ(annotated.viscosity.implicitMaxIterations, defaults.viscosity.implicitMaxIterations);
