@@ -31,7 +31,12 @@ for signal in TERM INT; do
     sed -i "s/^  endTime: .*/  endTime: 0.2/; s/^  writeInterval: .*/  writeInterval: 0.002/" "$c/system/sphDict"
     (cd "$c" && exec wcsphSolver > log.run 2>&1) &
     pid=$!
-    sleep 1
+    # Signal it once it is stepping (its handlers are installed by then), however loaded the
+    # machine is.
+    for _ in $(seq 600); do
+        [ "$(grep -c '^Time = ' "$c/log.run" 2>/dev/null)" -ge 200 ] && break
+        sleep 0.1
+    done
     kill -"$signal" "$pid"
     wait "$pid"
     status=$?
