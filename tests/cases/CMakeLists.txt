@@ -1,5 +1,6 @@
 # Case tests: the applications run on real case directories, label "case".
-# Each runs with the freshly built executables first on PATH.
+# Each runs with the freshly built executables first on PATH, and alone (RUN_SERIAL): two
+# OpenMP runs side by side on two cores spin against each other and take five times as long.
 set(SLUICE_TEST_ENV "PATH=${PROJECT_BINARY_DIR}/bin:$ENV{PATH}" "SLUICE_DIR=${PROJECT_SOURCE_DIR}")
 
 add_test(NAME case.brokenInputs
@@ -9,9 +10,9 @@ add_test(NAME case.damBreak2D.particleGenInParaView
 add_test(NAME case.runFunctions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
-                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600)
+                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)
 add_test(NAME case.signalsAndBlowUp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals/run.sh)
 set_tests_properties(case.restartIsBitwise case.signalsAndBlowUp
-                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600)
+                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)

@@ -4,5 +4,5 @@ add_executable(test_validation_wcsph test_wcsphHydrostaticTank.cpp test_wcsphDam
 target_link_libraries(test_validation_wcsph PRIVATE sluice::solvers sluice::generation GTest::gtest_main)
 target_compile_definitions(test_validation_wcsph PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sluice_set_warnings(test_validation_wcsph)
-gtest_discover_tests(test_validation_wcsph PROPERTIES LABELS validation TIMEOUT 600
+gtest_discover_tests(test_validation_wcsph PROPERTIES LABELS validation TIMEOUT 600 RUN_SERIAL TRUE
                      DISCOVERY_TIMEOUT 60)
