@@ -9,7 +9,7 @@
 #include "particles/NeighbourSearch.hpp"
 
 #include <omp.h>
-#include <sys/resource.h>
+#include "BenchUtil.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -19,16 +19,11 @@
 #include <vector>
 
 using namespace sluice::particles;
+namespace bench = sluice::bench;
 using Vec = Eigen::Vector3d;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double peakMemoryMiB() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
 
 double seconds(Clock::time_point a, Clock::time_point b) {
     return std::chrono::duration<double>(b - a).count();
@@ -81,7 +76,7 @@ void run(std::size_t target) {
     std::printf(
         "  search memory        %8.1f MiB  (%.0f bytes/particle); peak RSS so far %.1f MiB\n",
         static_cast<double>(search.memoryBytes()) / (1024.0 * 1024.0),
-        static_cast<double>(search.memoryBytes()) / static_cast<double>(x.size()), peakMemoryMiB());
+        static_cast<double>(search.memoryBytes()) / static_cast<double>(x.size()), bench::peakMemoryMiB());
 }
 
 } // namespace

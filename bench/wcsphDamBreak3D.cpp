@@ -14,7 +14,7 @@
 #include "solvers/wcsph/WcsphSolver.hpp"
 
 #include <omp.h>
-#include <sys/resource.h>
+#include "BenchUtil.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -28,12 +28,6 @@ using namespace sluice;
 using Clock = std::chrono::steady_clock;
 
 namespace {
-
-double peakMemoryMiB() {
-    rusage usage{};
-    getrusage(RUSAGE_SELF, &usage);
-    return static_cast<double>(usage.ru_maxrss) / 1024.0;
-}
 
 solvers::CaseData<3> scene(int n, const std::string& kernel, double hOverDx) {
     const double dx = 1.0 / n, g = 9.81, H = 2.0;
@@ -109,7 +103,7 @@ void run(const char* label, int n, int steps, const std::string& kernel, double 
                 (after.integration - before.integration) / steps);
     std::printf(
         "  peak RSS %.0f MiB (%.0f bytes per particle), max speed after %d steps %.3g m/s\n",
-        peakMemoryMiB(), peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()),
+        bench::peakMemoryMiB(), bench::peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()),
         steps, solver.report().maxSpeed);
 }
 
