@@ -11,6 +11,12 @@ namespace sluice::solvers {
 
 namespace fs = std::filesystem;
 
+void failAtKey(const std::string& file, const std::string& section, const std::string& key,
+               const std::string& message) {
+    const auto dict = core::Dictionary::fromFile(file);
+    dict.subDictOrEmpty(section).failWith(key, message);
+}
+
 io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
     const fs::path file = caseDir / "system" / "sphDict";
     io::SphDict sph = io::readSphDict(file);

@@ -7,11 +7,32 @@
 #include "io/FluidProperties.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/SphDict.hpp"
+#include "particles/NeighbourSearch.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace sluice::solvers {
+
+/// An InputError at `section.key` of a dictionary file, with the key's line.
+[[noreturn]] void failAtKey(const std::string& file, const std::string& section,
+                            const std::string& key, const std::string& message);
+
+/// The periodic domain of system/sphDict's `domain`, if it has one.
+template <int Dim>
+std::optional<particles::PeriodicDomain<Dim>> periodicDomain(const io::SphDict& sph) {
+    if (!sph.domain) {
+        return std::nullopt;
+    }
+    particles::PeriodicDomain<Dim> d;
+    d.min = sph.domain->min.template head<Dim>();
+    d.max = sph.domain->max.template head<Dim>();
+    for (int k = 0; k < Dim; ++k) {
+        d.periodic[k] = sph.domain->periodic[k];
+    }
+    return d;
+}
 
 /// Reads system/sphDict and refuses a case written for another solver.
 io::SphDict readSolverDict(const std::filesystem::path& caseDir, const std::string& solver);

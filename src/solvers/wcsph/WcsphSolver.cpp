@@ -20,30 +20,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-/// An InputError at `section.key` of the sphDict file, with its line.
-[[noreturn]] void failAt(const std::string& file, const std::string& section,
-                         const std::string& key, const std::string& message) {
-    const auto dict = core::Dictionary::fromFile(file);
-    dict.subDictOrEmpty(section).failWith(key, message);
-}
-
 using Clock = std::chrono::steady_clock;
 double millisecondsSince(Clock::time_point t) {
     return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
-template <int Dim>
-std::optional<particles::PeriodicDomain<Dim>> periodicDomain(const io::SphDict& sph) {
-    if (!sph.domain) {
-        return std::nullopt;
-    }
-    particles::PeriodicDomain<Dim> d;
-    d.min = sph.domain->min.head<Dim>();
-    d.max = sph.domain->max.head<Dim>();
-    for (int k = 0; k < Dim; ++k) {
-        d.periodic[k] = sph.domain->periodic[k];
-    }
-    return d;
 }
 
 } // namespace
@@ -52,8 +31,8 @@ template <int Dim, class Kernel>
 WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream& log)
     : set_(std::move(data.start.particles))
     , W_(data.sph.kernel.smoothingLengthRatio * data.particleSpacing)
-    , search_(W_.supportRadius(), periodicDomain<Dim>(data.sph))
-    , domain_(periodicDomain<Dim>(data.sph))
+    , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph))
+    , domain_(solvers::periodicDomain<Dim>(data.sph))
     , eos_(data.fluid.density, data.soundSpeed, data.sph.equationOfState.pressureDegree,
            data.sph.equationOfState.backgroundPressure)
     , tensile_(data.sph.tensileCorrection.stabilityDegree,
@@ -79,12 +58,12 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , time_(data.start.time) {
     const auto& sph = data.sph;
     if (sph.integrator.type == "arkode") {
-        failAt(sph.file, "integrator", "type",
+        solvers::failAtKey(sph.file, "integrator", "type",
                "integrator arkode is not available in wcsphSolver yet; use leapfrog or "
                "symplecticEuler");
     }
     if (sph.viscosity.solution == "implicit") {
-        failAt(sph.file, "viscosity", "solution",
+        solvers::failAtKey(sph.file, "viscosity", "solution",
                "implicit viscosity is not available in wcsphSolver yet; use solution: explicit");
     }
     const std::string wallType = sph.boundaryType.value_or("adami");
