@@ -8,7 +8,4 @@ namespace sluice::core {
 void info(const std::string& message);
 void warning(const std::string& message);
 
-/// Number of warnings printed so far (for the end-of-run summary).
-int warningCount();
-
 } // namespace sluice::core

@@ -51,9 +51,6 @@ public:
             s.viscousVelocity[w] = set.velocity[w];
         }
     }
-    bool wallDensityIsState() const override {
-        return true;
-    }
 };
 
 } // namespace sluice::models

@@ -35,8 +35,6 @@ class WallTreatment {
 public:
     virtual ~WallTreatment() = default;
     virtual void update(WallState<Dim>& state, const Kernel& W) const = 0;
-    /// Whether wall densities carry over from step to step (and so must be restarted from file).
-    virtual bool wallDensityIsState() const { return false; }
 };
 
 template <int Dim, class Kernel>

@@ -28,10 +28,6 @@ using Clock = std::chrono::steady_clock;
 
 } // namespace
 
-int receivedSignal() {
-    return pendingSignal;
-}
-
 int runTimeLoop(StepSolver& solver, const RunSettings& settings,
                 const std::filesystem::path& caseDir, std::ostream& log) {
     pendingSignal = 0;

@@ -28,7 +28,4 @@ struct RunSettings {
 int runTimeLoop(StepSolver& solver, const RunSettings& settings,
                 const std::filesystem::path& caseDir, std::ostream& log);
 
-/// The signal received since the loop started (0 if none); for tests.
-int receivedSignal();
-
 } // namespace sluice::solvers
