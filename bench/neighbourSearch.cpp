@@ -8,8 +8,8 @@
 
 #include "particles/NeighbourSearch.hpp"
 
-#include <omp.h>
 #include "BenchUtil.hpp"
+#include <omp.h>
 
 #include <chrono>
 #include <cmath>
@@ -76,7 +76,8 @@ void run(std::size_t target) {
     std::printf(
         "  search memory        %8.1f MiB  (%.0f bytes/particle); peak RSS so far %.1f MiB\n",
         static_cast<double>(search.memoryBytes()) / (1024.0 * 1024.0),
-        static_cast<double>(search.memoryBytes()) / static_cast<double>(x.size()), bench::peakMemoryMiB());
+        static_cast<double>(search.memoryBytes()) / static_cast<double>(x.size()),
+        bench::peakMemoryMiB());
 }
 
 } // namespace

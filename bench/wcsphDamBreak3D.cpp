@@ -13,8 +13,8 @@
 #include "kernels/Kernels.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
 
-#include <omp.h>
 #include "BenchUtil.hpp"
+#include <omp.h>
 
 #include <chrono>
 #include <cmath>
@@ -103,8 +103,9 @@ void run(const char* label, int n, int steps, const std::string& kernel, double 
                 (after.integration - before.integration) / steps);
     std::printf(
         "  peak RSS %.0f MiB (%.0f bytes per particle), max speed after %d steps %.3g m/s\n",
-        bench::peakMemoryMiB(), bench::peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()),
-        steps, solver.report().maxSpeed);
+        bench::peakMemoryMiB(),
+        bench::peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()), steps,
+        solver.report().maxSpeed);
 }
 
 } // namespace

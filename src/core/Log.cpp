@@ -12,5 +12,4 @@ void warning(const std::string& message) {
     std::cerr << "Warning: " << message << '\n';
 }
 
-
 } // namespace sluice::core

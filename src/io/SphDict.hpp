@@ -87,7 +87,9 @@ struct SphDict {
 
 /// The default xi of Eq. 3-20 at h/dx = 1.3: 4.963 in 2D (Cleary 1998), 5.8 in 3D (calibrated
 /// with the 3D Poiseuille flow: 4.963 left the profile 17 % fast, 5.8 within 0.8 %).
-inline double defaultClearyFactor(int dimensions) { return dimensions == 3 ? 5.8 : 4.963; }
+inline double defaultClearyFactor(int dimensions) {
+    return dimensions == 3 ? 5.8 : 4.963;
+}
 
 /// Reads and checks system/sphDict; problems are core::InputError, unknown keys warnings.
 SphDict readSphDict(const std::filesystem::path& file);

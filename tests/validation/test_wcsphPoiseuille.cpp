@@ -132,19 +132,21 @@ TEST(WcsphPoiseuille, ClearyDefaultFactorIsCalibratedIn3D) {
     // Plates normal to y, periodic in x and z over 8 dx, L/dx = 10, h/dx = 1.3, clearyFactor
     // left at its 3D default.
     const double dx = L / 10;
-    const std::string box = "{min: [0, 0, 0], max: [" + exact(8 * dx) + ", 0.001, " + exact(8 * dx) + "]";
+    const std::string box =
+        "{min: [0, 0, 0], max: [" + exact(8 * dx) + ", 0.001, " + exact(8 * dx) + "]";
     validation::ValidationCase c(
         "poiseuille3d",
-        {{"system/particleDict",
-          "dimensions: 3\nparticleSpacing: " + exact(dx) + "\nregions:\n  - {name: water, box: " + box +
-              "}}\n  - {name: plates, kind: wall, boxWalls: " + box +
-              ", layers: 3, open: [xmin, xmax, zmin, zmax]}}\n"},
+        {{"system/particleDict", "dimensions: 3\nparticleSpacing: " + exact(dx) +
+                                     "\nregions:\n  - {name: water, box: " + box +
+                                     "}}\n  - {name: plates, kind: wall, boxWalls: " + box +
+                                     ", layers: 3, open: [xmin, xmax, zmin, zmax]}}\n"},
          {"constant/fluidProperties",
           "density: 1000\nkinematicViscosity: 1.0e-6\nsoundSpeed: 0.01\ngravity: [2.0e-4, 0, 0]\n"},
-         {"system/sphDict",
-          "solver: wcsph\ndimensions: 3\ndomain: {min: [0, -4.0e-4, 0], max: [" + exact(8 * dx) +
-              ", 1.4e-3, " + exact(8 * dx) + "], periodic: [x, z]}\nviscosity: {model: cleary}\n"
-              "densityDiffusion: {model: molteniColagrossi}\ntime: {endTime: 1.0, writeInterval: 0.5}\n"}});
+         {"system/sphDict", "solver: wcsph\ndimensions: 3\ndomain: {min: [0, -4.0e-4, 0], max: [" +
+                                exact(8 * dx) + ", 1.4e-3, " + exact(8 * dx) +
+                                "], periodic: [x, z]}\nviscosity: {model: cleary}\n"
+                                "densityDiffusion: {model: molteniColagrossi}\ntime: {endTime: "
+                                "1.0, writeInterval: 0.5}\n"}});
     c.generate<3>();
     std::stringstream log;
     wcsph::WcsphSolver<3, kernels::WendlandC2<3>> solver(c.load<3>(), log);
@@ -156,12 +158,15 @@ TEST(WcsphPoiseuille, ClearyDefaultFactorIsCalibratedIn3D) {
         const auto& set = solver.particles();
         for (std::size_t i = 0; i < set.size(); ++i) {
             if (set.kindOf(i) == particles::Kind::fluid) {
-                worst = std::max(worst, std::abs(set.velocity[i].x() - poiseuille(set.position[i].y(), t)) / uMax);
+                worst = std::max(
+                    worst,
+                    std::abs(set.velocity[i].x() - poiseuille(set.position[i].y(), t)) / uMax);
             }
         }
     });
     EXPECT_EQ(rc, 0) << log.str();
-    std::printf("poiseuille3D cleary (clearyFactor %.3g by default), L/dx = 10: steady max error %.2f %% of u_max\n",
+    std::printf("poiseuille3D cleary (clearyFactor %.3g by default), L/dx = 10: steady max error "
+                "%.2f %% of u_max\n",
                 io::defaultClearyFactor(3), 100 * worst);
     EXPECT_LT(worst, 0.02);
 }

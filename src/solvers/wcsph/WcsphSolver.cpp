@@ -59,12 +59,13 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     const auto& sph = data.sph;
     if (sph.integrator.type == "arkode") {
         solvers::failAtKey(sph.file, "integrator", "type",
-               "integrator arkode is not available in wcsphSolver yet; use leapfrog or "
-               "symplecticEuler");
+                           "integrator arkode is not available in wcsphSolver yet; use leapfrog or "
+                           "symplecticEuler");
     }
     if (sph.viscosity.solution == "implicit") {
-        solvers::failAtKey(sph.file, "viscosity", "solution",
-               "implicit viscosity is not available in wcsphSolver yet; use solution: explicit");
+        solvers::failAtKey(
+            sph.file, "viscosity", "solution",
+            "implicit viscosity is not available in wcsphSolver yet; use solution: explicit");
     }
     const std::string wallType = sph.boundaryType.value_or("adami");
     const auto& registry = models::wallTreatments<Dim, Kernel>();
