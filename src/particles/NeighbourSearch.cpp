@@ -222,6 +222,25 @@ template <int Dim>
 void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions,
                                           const std::vector<std::int32_t>& kind) {
     build(positions);
+    listNeighbours(positions, kind);
+}
+
+template <int Dim>
+void NeighbourSearch<Dim>::adoptCellOrder() {
+    // Particle i is now the old sortedIndex_[i]: cells and cell ranges stay as they are.
+    const auto n = static_cast<std::ptrdiff_t>(sortedIndex_.size());
+    scratchCells_.resize(cellOfParticle_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t s = 0; s < n; ++s) {
+        scratchCells_[s] = cellOfParticle_[sortedIndex_[s]];
+        sortedIndex_[s] = static_cast<std::size_t>(s);
+    }
+    cellOfParticle_.swap(scratchCells_);
+}
+
+template <int Dim>
+void NeighbourSearch<Dim>::listNeighbours(const std::vector<Vec>& positions,
+                                          const std::vector<std::int32_t>& kind) {
     const auto n = static_cast<std::ptrdiff_t>(positions.size());
     active_.resize(positions.size());
     sortedActive_.resize(positions.size());

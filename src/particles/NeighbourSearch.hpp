@@ -51,6 +51,11 @@ public:
     /// neighbour: any other particle (a wall) lists only its kind-0 neighbours, and nothing
     /// at all when no kind-0 particle is near, which spares the walls far from the fluid.
     void findNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind);
+    /// After build(positions) and a reorder of the particles by cellOrder(): the cell list of
+    /// the reordered positions without binning them again (cellOrder() becomes the identity).
+    void adoptCellOrder();
+    /// The neighbour lists (with kinds, as findNeighbours) of the positions the cell list holds.
+    void listNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind);
 
     /// Neighbours j of particle i (j != i, distance < radius), after findNeighbours(); valid
     /// until the next findNeighbours().
@@ -114,6 +119,7 @@ private:
     std::array<long, Dim> cells_{};
 
     std::vector<long> cellOfParticle_;
+    std::vector<long> scratchCells_;
     std::vector<std::size_t> cellStart_; ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
     std::vector<std::size_t> sortedIndex_;
     std::vector<Vec> sortedPosition_;        ///< positions in cell order, for contiguous reads

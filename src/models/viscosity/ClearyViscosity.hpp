@@ -51,16 +51,4 @@ private:
     double eta2_;
 };
 
-/// viscosity.model: none, for inviscid runs.
-class NoViscosity {
-public:
-    static constexpr const char* name = "none";
-    NoViscosity(double, double, double) {}
-    template <class Vec>
-    Vec pair(double, double, double, const Vec&, double, const Vec&, const Vec&) const {
-        return Vec::Zero();
-    }
-    static double stiffness(double, int) { return 0.0; }
-};
-
 } // namespace sluice::models

@@ -8,6 +8,8 @@
 #include "models/corrections/MolteniColagrossiDiffusion.hpp"
 #include "models/viscosity/ClearyViscosity.hpp"
 #include "models/viscosity/MorrisViscosity.hpp"
+#include "models/viscosity/NoViscosity.hpp"
+#include "solvers/common/StageTimer.hpp"
 #include "solvers/wcsph/computeAcceleration.hpp"
 #include "solvers/wcsph/computeDensityRate.hpp"
 
@@ -18,14 +20,7 @@ namespace sluice::wcsph {
 
 namespace fs = std::filesystem;
 
-namespace {
-
-using Clock = std::chrono::steady_clock;
-double millisecondsSince(Clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-}
-
-} // namespace
+namespace {} // namespace
 
 template <int Dim, class Kernel>
 WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream& log)
@@ -178,14 +173,13 @@ void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::kick(double dt) {
-    const auto t = Clock::now();
+    const solvers::StageTimer timer(stageTimes_.integration);
     integration::kick(set_, acceleration_, dt);
-    stageTimes_.integration += millisecondsSince(t);
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::updateDensity(double dt) {
-    const auto t = Clock::now();
+    const solvers::StageTimer timer(stageTimes_.density);
     const double c0 = eos_.soundSpeed();
     const DiffusionParameters p{2.0 * delta_ * h_ * c0, eta2_, eos_.restDensity() / (c0 * c0)};
     if (diffusionModel_ == "fourtakas") {
@@ -198,55 +192,59 @@ void WcsphSolver<Dim, Kernel>::updateDensity(double dt) {
         computeDensityRate<Dim, Kernel, NoDiffusion>(set_, search_, W_, p, gravity_, densityRate_);
     }
     integration::advanceDensity(set_, densityRate_, dt);
-    stageTimes_.density += millisecondsSince(t);
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::drift(double dt) {
-    const auto t = Clock::now();
+    const solvers::StageTimer timer(stageTimes_.integration);
     integration::drift(set_, dt, domain_);
-    stageTimes_.integration += millisecondsSince(t);
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::updateNeighbours() {
-    const auto t = Clock::now();
-    // Keep the particles in cell order, then list the neighbours.
+    const solvers::StageTimer timer(stageTimes_.neighbours);
+    // Keep the particles in cell order, then list the neighbours (the cell list follows the
+    // reorder instead of binning the particles a second time).
     search_.build(set_.position);
     const auto& order = search_.cellOrder();
     set_.reorder(order);
     particles::applyOrder(acceleration_, scratchVec_, order);
     particles::applyOrder(densityRate_, scratchDouble_, order); // for output only
-    search_.findNeighbours(set_.position, set_.kind);
-    stageTimes_.neighbours += millisecondsSince(t);
+    search_.adoptCellOrder();
+    search_.listNeighbours(set_.position, set_.kind);
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::computeFluidPressure() {
-    const auto t = Clock::now();
+    const solvers::StageTimer timer(stageTimes_.walls);
     // Eq. 3-12 for the fluid; walls get theirs from the wall treatment.
     const auto n = static_cast<std::ptrdiff_t>(set_.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (set_.kindOf(i) == particles::Kind::fluid) {
             set_.pressure[i] = eos_.pressure(set_.density[i]);
-            viscousVelocity_[i] = set_.velocity[i];
         }
     }
-    stageTimes_.walls += millisecondsSince(t);
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::updateWalls(double dt) {
-    const auto t = Clock::now();
+    const solvers::StageTimer timer(stageTimes_.walls);
+    // The velocity the viscous terms see: the fluid's own, and the walls' no-slip one.
+    const auto n = static_cast<std::ptrdiff_t>(set_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (set_.kindOf(i) == particles::Kind::fluid) {
+            viscousVelocity_[i] = set_.velocity[i];
+        }
+    }
     models::WallState<Dim> state{set_, viscousVelocity_, search_, eos_, gravity_, dt};
     walls_->update(state, W_);
-    stageTimes_.walls += millisecondsSince(t);
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::computeAcceleration() {
-    const auto t = Clock::now();
+    const solvers::StageTimer timer(stageTimes_.forces);
     // P / rho^2 and Monaghan's R_a (Eq. 3-17) once per particle, for the pair loop.
     const auto n = static_cast<std::ptrdiff_t>(set_.size());
 #pragma omp parallel for schedule(static)
@@ -270,7 +268,6 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
             in, W_, models::NoViscosity(mu_, eta2_, clearyFactor_), tensile_, gravity_,
             acceleration_);
     }
-    stageTimes_.forces += millisecondsSince(t);
 }
 
 template <int Dim, class Kernel>

@@ -246,3 +246,32 @@ TEST(NeighbourSearch, WallsListOnlyTheirFluidNeighbours) {
     EXPECT_GT(wallsWithFluid, 50u);
     EXPECT_GT(wallsAlone, 50u);
 }
+
+TEST(NeighbourSearch, AdoptingTheCellOrderGivesTheListsOfARebuild) {
+    auto x = randomCloud<2>(3000, 1.0, 10);
+    std::vector<std::int32_t> kind(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        kind[i] = i % 5 == 0 ? 1 : 0;
+    }
+    NeighbourSearch<2> adopted(0.05, unitDomain<2>({true, false}));
+    adopted.build(x);
+    const auto order = adopted.cellOrder();
+    std::vector<Vec<2>> sorted(x.size());
+    std::vector<std::int32_t> sortedKind(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        sorted[i] = x[order[i]];
+        sortedKind[i] = kind[order[i]];
+    }
+    adopted.adoptCellOrder();
+    adopted.listNeighbours(sorted, sortedKind);
+    NeighbourSearch<2> rebuilt(0.05, unitDomain<2>({true, false}));
+    rebuilt.findNeighbours(sorted, sortedKind);
+    ASSERT_EQ(adopted.entryCount(), rebuilt.entryCount());
+    EXPECT_GT(adopted.entryCount(), x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto a = adopted.neighbours(i);
+        const auto b = rebuilt.neighbours(i);
+        ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "particle " << i;
+        EXPECT_EQ(adopted.cellOrder()[i], i);
+    }
+}
