@@ -3,6 +3,7 @@ add_library(sluice_solvers
     common/RunLoop.cpp
     common/runSolver.cpp
     wcsph/WcsphSolver.cpp
+    iisph/IisphSolver.cpp
 )
 add_library(sluice::solvers ALIAS sluice_solvers)
 target_include_directories(sluice_solvers PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -22,11 +22,46 @@
 
 namespace sluice::models {
 
+/// The kernel-weighted sums of Adami's extrapolation for wall particle w over its fluid
+/// neighbours f: sum W_wf, sum p_f W_wf, sum rho_f r_wf W_wf and sum v_f W_wf.
+template <int Dim>
+struct AdamiSums {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    double W = 0.0;
+    double pressure = 0.0;
+    Vec densityOffset = Vec::Zero();
+    Vec velocity = Vec::Zero();
+
+    /// p_w for a wall accelerating at wallAcceleration (0 where no fluid is near).
+    double wallPressure(const Vec& gravity, const Vec& wallAcceleration = Vec::Zero()) const {
+        return W > 0.0 ? (pressure + (gravity - wallAcceleration).dot(densityOffset)) / W : 0.0;
+    }
+};
+
+template <int Dim, class Kernel>
+AdamiSums<Dim> adamiSums(const particles::ParticleSet<Dim>& set,
+                         const particles::NeighbourSearch<Dim>& search, const Kernel& W,
+                         const std::vector<double>& pressure, std::size_t w) {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    AdamiSums<Dim> s;
+    for (const auto f : search.neighbours(w)) {
+        if (set.kindOf(f) != particles::Kind::fluid) {
+            continue;
+        }
+        const Vec rwf = search.separation(set.position[w], set.position[f]);
+        const double Wwf = W.W(rwf.norm());
+        s.W += Wwf;
+        s.pressure += pressure[f] * Wwf;
+        s.densityOffset += (set.density[f] * Wwf) * rwf;
+        s.velocity += Wwf * set.velocity[f];
+    }
+    return s;
+}
+
 template <int Dim, class Kernel>
 class AdamiWall final : public WallTreatment<Dim, Kernel> {
 public:
     void update(WallState<Dim>& s, const Kernel& W) const override {
-        using Vec = Eigen::Matrix<double, Dim, 1>;
         auto& set = s.particles;
         const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
@@ -34,26 +69,13 @@ public:
             if (set.kindOf(w) == particles::Kind::fluid) {
                 continue;
             }
-            double sumW = 0.0;
-            double sumP = 0.0;
-            Vec sumRhoR = Vec::Zero();
-            Vec sumV = Vec::Zero();
-            for (const auto f : s.search.neighbours(w)) {
-                if (set.kindOf(f) != particles::Kind::fluid) {
-                    continue;
-                }
-                const Vec rwf = s.search.separation(set.position[w], set.position[f]);
-                const double Wwf = W.W(rwf.norm());
-                sumW += Wwf;
-                sumP += set.pressure[f] * Wwf;
-                sumRhoR += (set.density[f] * Wwf) * rwf;
-                sumV += Wwf * set.velocity[f];
-            }
-            if (sumW > 0.0) {
-                const double p = (sumP + s.gravity.dot(sumRhoR)) / sumW;
+            const auto sums =
+                adamiSums(set, s.search, W, set.pressure, static_cast<std::size_t>(w));
+            if (sums.W > 0.0) {
+                const double p = sums.wallPressure(s.gravity);
                 set.pressure[w] = p;
                 set.density[w] = s.eos.density(p);
-                s.viscousVelocity[w] = 2.0 * set.velocity[w] - sumV / sumW;
+                s.viscousVelocity[w] = 2.0 * set.velocity[w] - sums.velocity / sums.W;
             } else {
                 set.pressure[w] = 0.0;
                 set.density[w] = s.eos.restDensity();

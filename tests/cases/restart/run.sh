@@ -2,33 +2,37 @@
 # Restart is bitwise: the dam break run 0 -> T in one go writes the same T/particles.vtp, byte
 # for byte, as 0 -> T/2 followed by startFrom: latestTime -> T. Checked for the default
 # (leapfrog, Adami walls) and for symplecticEuler with dynamic boundary particles, whose wall
-# density is carried state.
+# density is carried state, with wcsphSolver; and for iisphSolver, whose carried state is the
+# last pressure (the warm start of the next pressure solve).
 set -euo pipefail
 src="${SLUICE_DIR:?}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 prepare() { # prepare DIR ENDTIME EXTRA-YAML
-    cp -r "$src/tutorials/wcsph/damBreak2D" "$1"
+    cp -r "$src/tutorials/$solver/damBreak2D" "$1"
     (cd "$1" && ./Allclean >/dev/null && particleGen >/dev/null)
     sed -i "s/^  endTime: .*/  endTime: $2/; s/^  writeInterval: .*/  writeInterval: 0.004/" "$1/system/sphDict"
     printf '%s\n' "$3" >> "$1/system/sphDict"
 }
 
-check() { # check NAME EXTRA-YAML
+check() { # check SOLVER NAME EXTRA-YAML
+    local solver=$1
+    shift
+    local app=${solver}Solver
     local once="$work/$1-once" split="$work/$1-split"
     prepare "$once" 0.016 "$2"
-    (cd "$once" && wcsphSolver > log.once 2>&1)
+    (cd "$once" && $app > log.once 2>&1)
     prepare "$split" 0.008 "$2"
-    (cd "$split" && wcsphSolver > log.first 2>&1)
+    (cd "$split" && $app > log.first 2>&1)
     sed -i "s/^  endTime: .*/  endTime: 0.016\n  startFrom: latestTime/" "$split/system/sphDict"
-    (cd "$split" && wcsphSolver > log.second 2>&1)
+    (cd "$split" && $app > log.second 2>&1)
     grep -q "restarted from" "$split/log.second" || { echo "FAILED $1: the second run did not restart"; exit 1; }
     for t in 0.012 0.016; do
         if cmp -s "$once/$t/particles.vtp" "$split/$t/particles.vtp"; then
-            echo "ok   $1: $t/particles.vtp identical after a restart at 0.008"
+            echo "ok   $solver $1: $t/particles.vtp identical after a restart at 0.008"
         else
-            echo "FAILED $1: $t/particles.vtp differs after a restart"
+            echo "FAILED $solver $1: $t/particles.vtp differs after a restart"
             exit 1
         fi
     done
@@ -37,7 +41,8 @@ check() { # check NAME EXTRA-YAML
     echo "     ($steps steps in one go)"
 }
 
-check default ""
-check symplecticDynamic "integrator: {type: symplecticEuler}
+check wcsph default ""
+check wcsph symplecticDynamic "integrator: {type: symplecticEuler}
 boundary: {type: dynamic}"
-echo "2 passed, 0 failed"
+check iisph iisph ""
+echo "3 passed, 0 failed"

@@ -15,6 +15,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import sluicecase
 
+with open("system/sphDict") as f:
+    solver = next(line.split()[1] for line in f if line.startswith("solver:")).upper()
 a, g = 0.05715, 9.81
 dx = a / 40
 support = 2 * 1.3 * dx
@@ -56,7 +58,7 @@ print(f"column height max relative error over tau in [0.5, 2.5]: {100 * column_e
 
 fig, ax = plt.subplots(figsize=(6, 4))
 ax.plot(Tm, Zm, "ks", label="Martin & Moyce (1952), Table 2")
-ax.plot(T, Z, "b-", label="Sluice WCSPH")
+ax.plot(T, Z, "b-", label=f"Sluice {solver}")
 ax.plot(T + best, Z, "b--", label=f"Sluice, T + {best:.2f} (gate)")
 ax.set_xlabel(r"$T = t\sqrt{2g/a}$")
 ax.set_ylabel(r"$Z = x_{front}/a$")
@@ -67,7 +69,7 @@ fig.tight_layout()
 fig.savefig("front.png", dpi=120)
 fig, ax = plt.subplots(figsize=(6, 4))
 ax.plot(taum, Hm, "ks", label="Martin & Moyce (1952), Table 6")
-ax.plot(tau, Hc, "b-", label="Sluice WCSPH")
+ax.plot(tau, Hc, "b-", label=f"Sluice {solver}")
 ax.set_xlabel(r"$\tau = t\sqrt{g/a}$")
 ax.set_ylabel(r"$h / 2a$")
 ax.set_xlim(0, 3)

@@ -10,6 +10,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import sluicecase
 
+with open("system/sphDict") as f:
+    solver = next(line.split()[1] for line in f if line.startswith("solver:")).upper()
 rho0, g, H, dx = 1000.0, 9.81, 0.4, 0.01
 rows = np.arange(0.5 * dx, H, dx)
 sums = np.zeros_like(rows)
@@ -28,7 +30,7 @@ print(f"largest error below half depth: {100 * np.max(np.abs(mean - exact)[rows 
 
 fig, ax = plt.subplots(figsize=(5, 5))
 ax.plot(exact, rows, "k-", label=r"$\rho_0 g (H - y)$")
-ax.plot(mean, rows, "o", ms=3, label="Sluice WCSPH, mean over 1-1.5 s")
+ax.plot(mean, rows, "o", ms=3, label=f"Sluice {solver}, mean over 1-1.5 s")
 ax.set_xlabel("pressure [Pa]")
 ax.set_ylabel("y [m]")
 ax.set_title(f"hydrostaticTank2D: bottom error {100 * bottom:+.2f} %")

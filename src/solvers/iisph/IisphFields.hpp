@@ -1,0 +1,33 @@
+#pragma once
+// The per-particle arrays of the IISPH step (Ihmsen et al. 2014; formulation §5), shared by its
+// stages computeDensity, predictAdvection, pressureSolve and integration.
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace sluice::iisph {
+
+template <int Dim>
+struct IisphFields {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    std::vector<Vec> nonPressureAcceleration; ///< gravity + viscosity [m/s^2]
+    std::vector<Vec> advectedVelocity;        ///< v* = v + dt a_np [m/s]
+    std::vector<double> advectedDensity;      ///< rho*, the density v* alone gives [kg/m^3]
+    std::vector<double> aii;                  ///< diagonal of the pressure system [kg/(Pa m^3)]
+    std::vector<Vec> pressureAcceleration;    ///< a^p of the current pressures [m/s^2]
+    std::vector<double> nextPressure;         ///< p^{l+1} [Pa]
+    std::vector<double> estimatedDensity;     ///< rho* + (A p)_i of the last iteration [kg/m^3]
+
+    void resize(std::size_t n) {
+        nonPressureAcceleration.assign(n, Vec::Zero());
+        advectedVelocity.assign(n, Vec::Zero());
+        advectedDensity.assign(n, 0.0);
+        aii.assign(n, 0.0);
+        pressureAcceleration.assign(n, Vec::Zero());
+        nextPressure.assign(n, 0.0);
+        estimatedDensity.assign(n, 0.0);
+    }
+};
+
+} // namespace sluice::iisph

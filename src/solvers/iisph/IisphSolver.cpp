@@ -1,0 +1,310 @@
+#include "IisphSolver.hpp"
+
+#include "core/Strings.hpp"
+#include "io/TimeDirectories.hpp"
+#include "models/boundary/AdamiWall.hpp"
+#include "models/pressure/MonaghanTensileCorrection.hpp"
+#include "models/viscosity/ClearyViscosity.hpp"
+#include "models/viscosity/MorrisViscosity.hpp"
+#include "models/viscosity/NoViscosity.hpp"
+#include "solvers/common/StageTimer.hpp"
+#include "solvers/iisph/computeDensity.hpp"
+#include "solvers/iisph/integration.hpp"
+#include "solvers/iisph/predictAdvection.hpp"
+#include "solvers/wcsph/computeAcceleration.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+namespace sluice::iisph {
+
+namespace fs = std::filesystem;
+
+template <int Dim, class Kernel>
+IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream& log)
+    : set_(std::move(data.start.particles))
+    , W_(data.sph.kernel.smoothingLengthRatio * data.particleSpacing)
+    , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph))
+    , domain_(solvers::periodicDomain<Dim>(data.sph))
+    , allowed_(solvers::allowedBox(set_, W_.supportRadius(), domain_))
+    , viscosityModel_(data.sph.viscosity.model)
+    , gravity_(data.fluid.gravity.template head<Dim>())
+    , rho0_(data.fluid.density)
+    , dx_(data.particleSpacing)
+    , h_(W_.h())
+    , mu_(data.fluid.dynamicViscosity())
+    , nu_(data.fluid.kinematicViscosity)
+    , eta2_(data.sph.viscosity.minimumDistanceFactor * data.particleSpacing * data.particleSpacing)
+    , clearyFactor_(data.sph.viscosity.clearyFactor.value_or(io::defaultClearyFactor(Dim)))
+    , courant_(data.sph.time.courantNumber)
+    , maxDeltaT_(data.sph.time.maxDeltaT)
+    , fixedDeltaT_(data.sph.time.fixedDeltaT)
+    , explicitViscosity_(data.sph.viscosity.model != "none" && data.fluid.kinematicViscosity > 0.0)
+    , time_(data.start.time) {
+    const auto& sph = data.sph;
+    const auto& tc = sph.tensileCorrection;
+    if (tc.stabilityNegativeFactor > 0.0 || tc.stabilityPositiveFactor > 0.0) {
+        solvers::failAtKey(sph.file, "tensileCorrection", "stabilityNegativeFactor",
+                           "IISPH has no tensile correction (seed, Eq. 3-13); remove "
+                           "tensileCorrection or set both factors to 0");
+    }
+    if (sph.integrator.type == "arkode") {
+        solvers::failAtKey(sph.file, "integrator", "type",
+                           "IISPH cannot use arkode: its pressure solve is a projection inside "
+                           "the step, not a right-hand side an ODE integrator can call; use "
+                           "symplecticEuler");
+    }
+    if (sph.viscosity.solution == "implicit") {
+        solvers::failAtKey(sph.file, "viscosity", "solution",
+                           "implicit viscosity is not available in iisphSolver yet; use explicit");
+    }
+    const std::string wallType = sph.boundaryType.value_or("mirror");
+    if (wallType != "mirror") {
+        throw core::InputError(sph.file, sph.boundaryLine, "boundary.type",
+                               "unknown boundary type '" + wallType +
+                                   "' for iisph; valid boundary types: mirror");
+    }
+    if (sph.kernel.smoothingLengthRatio > 1.6) {
+        log << "Warning: " << sph.file << ": kernel.smoothingLengthRatio "
+            << core::formatNumber(sph.kernel.smoothingLengthRatio)
+            << " is above 1.6; the relaxed Jacobi pressure solve diverged at 1.7 and 2.0 in our "
+               "tests (1.3 to 1.5 work)\n";
+    }
+    pressureSettings_ = {sph.pressureSolver.relaxation, sph.pressureSolver.maxDensityError,
+                         sph.pressureSolver.minIterations, sph.pressureSolver.maxIterations};
+    viscousStiffness_ = viscosityModel_ == "cleary"
+                            ? models::ClearyViscosity::stiffness(clearyFactor_, Dim)
+                            : models::MorrisViscosity::stiffness(clearyFactor_, Dim);
+
+    const std::size_t n = set_.size();
+    fields_.resize(n);
+    viscousVelocity_.assign(n, Vec::Zero());
+    zeros_.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) {
+        fluidCount_ += set_.kindOf(i) == particles::Kind::fluid ? 1 : 0;
+    }
+    // Incompressible particles all carry the same mass rho0 dx^d (a case generated with a
+    // hydrostatic density for WCSPH has slightly heavier deep particles, which the pressure
+    // solve would push apart). Walls take rho0 in the pressure force.
+    const double mass = rho0_ * std::pow(dx_, Dim);
+    for (std::size_t i = 0; i < n; ++i) {
+        set_.mass[i] = mass;
+        if (set_.kindOf(i) != particles::Kind::fluid) {
+            set_.density[i] = rho0_;
+            set_.pressure[i] = 0.0;
+        }
+    }
+    sigma_ = latticeKernelSum() * std::pow(dx_, Dim);
+
+    log << "IISPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
+        << " wall particles (" << wallType << " walls), dx = " << core::formatNumber(dx_) << " m\n"
+        << "  particle mass rho0 dx^d = " << core::formatNumber(mass)
+        << " kg, lattice kernel sum dx^d sum W = " << core::formatNumber(sigma_) << "\n"
+        << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
+        << " m, support radius " << core::formatNumber(W_.supportRadius()) << " m\n"
+        << "  pressure solve: relaxation " << core::formatNumber(pressureSettings_.relaxation)
+        << ", maxDensityError " << core::formatNumber(pressureSettings_.maxDensityError)
+        << ", iterations " << pressureSettings_.minIterations << " to "
+        << pressureSettings_.maxIterations << "\n"
+        << "  viscosity " << viscosityModel_ << " (nu = " << core::formatNumber(nu_)
+        << " m^2/s), time step " << core::formatNumber(courant_) << " h / max|v|, at most "
+        << core::formatNumber(maxDeltaT_) << " s\n";
+    if (data.restarted) {
+        log << "  restarted from " << data.startFile.string()
+            << " at t = " << core::formatNumber(time_) << " s\n";
+    }
+}
+
+template <int Dim, class Kernel>
+double IisphSolver<Dim, Kernel>::latticeKernelSum() const {
+    const int reach = static_cast<int>(std::ceil(W_.supportRadius() / dx_));
+    const int reachZ = Dim == 3 ? reach : 0;
+    double sum = 0.0;
+    for (int k = -reachZ; k <= reachZ; ++k) {
+        for (int j = -reach; j <= reach; ++j) {
+            for (int i = -reach; i <= reach; ++i) {
+                sum += W_.W(dx_ * std::sqrt(double(i * i + j * j + k * k)));
+            }
+        }
+    }
+    return sum;
+}
+
+template <int Dim, class Kernel>
+double IisphSolver<Dim, Kernel>::stableTimeStep() const {
+    if (fixedDeltaT_) {
+        return *fixedDeltaT_;
+    }
+    double maxSpeed2 = 0.0;
+    const auto n = static_cast<std::ptrdiff_t>(set_.size());
+#pragma omp parallel for schedule(static) reduction(max : maxSpeed2)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (set_.kindOf(i) == particles::Kind::fluid) {
+            maxSpeed2 = std::max(maxSpeed2, set_.velocity[i].squaredNorm());
+        }
+    }
+    // Decisions table: the velocity CFL, the explicit-viscous limit, maxDeltaT.
+    double dt = maxDeltaT_;
+    if (maxSpeed2 > 0.0) {
+        dt = std::min(dt, courant_ * h_ / std::sqrt(maxSpeed2));
+    }
+    if (explicitViscosity_) {
+        dt = std::min(dt, 0.125 * h_ * h_ / (nu_ * viscousStiffness_));
+    }
+    return dt;
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::advance(double dt, double newTime) {
+    updateNeighbours();
+    computeDensity();
+    computeNonPressureAcceleration();
+    predictAdvection(dt);
+    pressureSolve(dt);
+    integration(dt);
+    time_ = newTime;
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::updateNeighbours() {
+    const solvers::StageTimer timer(stageTimes_.neighbours);
+    // Keep the particles in cell order (the pressures, the warm start, move with them), then
+    // list the neighbours.
+    search_.build(set_.position);
+    set_.reorder(search_.cellOrder());
+    search_.adoptCellOrder();
+    search_.listNeighbours(set_.position, set_.kind);
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::computeDensity() {
+    const solvers::StageTimer timer(stageTimes_.density);
+    iisph::computeDensity(set_, search_, W_, sigma_);
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
+    const solvers::StageTimer timer(stageTimes_.advection);
+    // Gravity and viscosity (Morris 3-19 or Cleary 3-20, walls no-slip): the
+    // WCSPH acceleration loop with no pressure and no tensile term.
+    const auto n = static_cast<std::ptrdiff_t>(set_.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        if (set_.kindOf(i) == particles::Kind::fluid) {
+            viscousVelocity_[i] = set_.velocity[i];
+            continue;
+        }
+        // No-slip: the wall's velocity mirrored through the fluid's (Adami et al. 2012).
+        const auto s = models::adamiSums(set_, search_, W_, set_.pressure, std::size_t(i));
+        viscousVelocity_[i] =
+            s.W > 0.0 ? Vec(2.0 * set_.velocity[i] - s.velocity / s.W) : set_.velocity[i];
+    }
+    const wcsph::AccelerationInputs<Dim> in{set_, search_, viscousVelocity_, zeros_, zeros_, eta2_};
+    const models::MonaghanTensileCorrection none(4.0, 0.0, 0.0, 1.0);
+    auto& a = fields_.nonPressureAcceleration;
+    if (viscosityModel_ == "morris") {
+        wcsph::computeAcceleration<Dim, Kernel>(in, W_, models::MorrisViscosity(mu_, eta2_, 0.0),
+                                                none, gravity_, a);
+    } else if (viscosityModel_ == "cleary") {
+        wcsph::computeAcceleration<Dim, Kernel>(
+            in, W_, models::ClearyViscosity(mu_, eta2_, clearyFactor_), none, gravity_, a);
+    } else {
+        wcsph::computeAcceleration<Dim, Kernel>(in, W_, models::NoViscosity(mu_, eta2_, 0.0), none,
+                                                gravity_, a);
+    }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::predictAdvection(double dt) {
+    const solvers::StageTimer timer(stageTimes_.advection);
+    iisph::predictAdvection(set_, search_, W_, dt, sigma_, rho0_, wallShares_, fields_);
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
+    const solvers::StageTimer timer(stageTimes_.pressure);
+    lastSolve_ = iisph::pressureSolve(set_, search_, W_, dt, sigma_, rho0_, gravity_, fluidCount_,
+                                      pressureSettings_, fields_);
+    iterationsTotal_ += lastSolve_.iterations;
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::integration(double dt) {
+    const solvers::StageTimer timer(stageTimes_.integration);
+    iisph::integration(set_, search_, W_, dt, gravity_, fields_, domain_);
+}
+
+template <int Dim, class Kernel>
+solvers::StepReport IisphSolver<Dim, Kernel>::report() const {
+    // The density error of an incompressible solver is its compression, max(0, rho/rho0 - 1):
+    // the summed density's shortfall at the free surface is the kernel's cut-off, not an error.
+    solvers::StepReport r;
+    double sum = 0.0;
+    for (std::size_t i = 0; i < set_.size(); ++i) {
+        if (set_.kindOf(i) != particles::Kind::fluid) {
+            continue;
+        }
+        r.maxSpeed = std::max(r.maxSpeed, set_.velocity[i].norm());
+        const double compression = std::max(0.0, set_.density[i] / rho0_ - 1.0);
+        sum += compression;
+        r.maxDensityError = std::max(r.maxDensityError, compression);
+    }
+    r.meanDensityError = fluidCount_ > 0 ? sum / static_cast<double>(fluidCount_) : 0.0;
+    char extra[96];
+    std::snprintf(extra, sizeof extra, "  pressureIterations = %d  solverDensityError = %.2g %%",
+                  lastSolve_.iterations, 100.0 * lastSolve_.densityError);
+    r.extra = extra;
+    return r;
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
+    io::writeTimeDirectory<Dim>(caseDir, time_, set_, dx_);
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::keepGoodState() {
+    goodSet_ = set_;
+    goodTime_ = time_;
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
+    io::writeTimeDirectory<Dim>(caseDir, goodTime_, goodSet_, dx_);
+}
+
+namespace {
+
+template <int Dim>
+std::unique_ptr<solvers::StepSolver> create(solvers::CaseData<Dim> data, std::ostream& log) {
+    switch (kernels::kernelTypeFromName(data.sph.kernel.type)) {
+    case kernels::KernelType::cubicSpline:
+        return std::make_unique<IisphSolver<Dim, kernels::CubicSpline<Dim>>>(std::move(data), log);
+    case kernels::KernelType::wendlandC2:
+        return std::make_unique<IisphSolver<Dim, kernels::WendlandC2<Dim>>>(std::move(data), log);
+    case kernels::KernelType::quinticSpline:
+        return std::make_unique<IisphSolver<Dim, kernels::QuinticSpline<Dim>>>(std::move(data),
+                                                                               log);
+    }
+    throw std::logic_error("unhandled kernel type");
+}
+
+} // namespace
+
+std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,
+                                                       const io::SphDict& sph, std::ostream& log) {
+    if (sph.dimensions == 2) {
+        return create<2>(solvers::loadCase<2>(caseDir, sph), log);
+    }
+    return create<3>(solvers::loadCase<3>(caseDir, sph), log);
+}
+
+template class IisphSolver<2, kernels::CubicSpline<2>>;
+template class IisphSolver<2, kernels::WendlandC2<2>>;
+template class IisphSolver<2, kernels::QuinticSpline<2>>;
+template class IisphSolver<3, kernels::CubicSpline<3>>;
+template class IisphSolver<3, kernels::WendlandC2<3>>;
+template class IisphSolver<3, kernels::QuinticSpline<3>>;
+
+} // namespace sluice::iisph

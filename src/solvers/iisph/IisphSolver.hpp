@@ -1,0 +1,115 @@
+#pragma once
+// IisphSolver: implicit incompressible SPH of Ihmsen, Cornelis, Solenthaler, Horvath & Teschner
+// (2014), formulation §5, walls by pressure mirroring. A step (Algorithm 2 of the paper):
+//
+//   updateNeighbours(); computeDensity(); computeNonPressureAcceleration();
+//   predictAdvection(dt); pressureSolve(dt); integration(dt);
+//
+// No tensile correction (the seed says so); the time step is the velocity CFL of the decisions
+// table, courantNumber h / max|v|, with the explicit-viscous limit and maxDeltaT. The state a
+// restart needs is the positions, the velocities and the last pressures (the warm start), all
+// of them in particles.vtp.
+//
+// Reference: M. Ihmsen, J. Cornelis, B. Solenthaler, C. Horvath, M. Teschner (2014), Implicit
+// incompressible SPH, IEEE Trans. Vis. Comput. Graph. 20(3):426-435.
+
+#include "io/SphDict.hpp"
+#include "kernels/Kernels.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "solvers/common/CaseSetup.hpp"
+#include "solvers/common/Diagnostics.hpp"
+#include "solvers/common/StepSolver.hpp"
+#include "solvers/iisph/IisphFields.hpp"
+#include "solvers/iisph/pressureSolve.hpp"
+
+#include <iosfwd>
+#include <memory>
+#include <optional>
+
+namespace sluice::iisph {
+
+template <int Dim, class Kernel>
+class IisphSolver final : public solvers::StepSolver {
+public:
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+
+    IisphSolver(solvers::CaseData<Dim> data, std::ostream& log);
+
+    double time() const override { return time_; }
+    std::size_t particleCount() const override { return set_.size(); }
+    std::size_t fluidParticleCount() const override { return fluidCount_; }
+    double stableTimeStep() const override;
+    void advance(double dt, double newTime) override;
+    solvers::StepReport report() const override;
+    void write(const std::filesystem::path& caseDir) const override;
+    void keepGoodState() override;
+    void writeGoodState(const std::filesystem::path& caseDir) const override;
+    std::optional<std::string> diagnoseBlowUp() const override {
+        return solvers::diagnoseFluid(set_, rho0_, allowed_);
+    }
+
+    // For tests and benchmarks.
+    const particles::ParticleSet<Dim>& particles() const { return set_; }
+    const PressureSolveResult& lastSolve() const { return lastSolve_; }
+    const Kernel& kernel() const { return W_; }
+    double pairCount() const { return 0.5 * static_cast<double>(search_.entryCount()); }
+    long pressureIterations() const { return iterationsTotal_; }
+    /// Milliseconds spent in each stage so far.
+    struct StageTimes {
+        double neighbours = 0, density = 0, advection = 0, pressure = 0, integration = 0;
+    };
+    const StageTimes& stageTimes() const { return stageTimes_; }
+
+private:
+    // The stages of a step, in order.
+    void updateNeighbours();
+    void computeDensity();
+    void computeNonPressureAcceleration();
+    void predictAdvection(double dt);
+    void pressureSolve(double dt);
+    void integration(double dt);
+
+    /// sum of W over a full lattice of spacing dx around one site, itself included.
+    double latticeKernelSum() const;
+
+    particles::ParticleSet<Dim> set_;
+    IisphFields<Dim> fields_;
+    std::vector<Vec> viscousVelocity_;
+    std::vector<double> zeros_;
+    std::vector<Vec> scratchVec_;
+    particles::ParticleSet<Dim> goodSet_;
+    double goodTime_ = 0.0;
+
+    Kernel W_;
+    particles::NeighbourSearch<Dim> search_;
+    std::optional<particles::PeriodicDomain<Dim>> domain_;
+    solvers::AllowedBox<Dim> allowed_;
+    PressureSolveSettings pressureSettings_;
+    PressureSolveResult lastSolve_;
+    std::string viscosityModel_;
+    Vec gravity_;
+    double rho0_;
+    double dx_;
+    double h_;
+    double mu_;
+    double nu_;
+    double eta2_;
+    double clearyFactor_;
+    double viscousStiffness_ = 1.0;
+    double wallShares_ = 2.0; ///< see predictAdvection.hpp
+    double sigma_ = 1.0;      ///< dx^d sum_lattice W (computeDensity.hpp)
+    double courant_;
+    double maxDeltaT_;
+    std::optional<double> fixedDeltaT_;
+    bool explicitViscosity_;
+    double time_ = 0.0;
+    std::size_t fluidCount_ = 0;
+    long iterationsTotal_ = 0;
+    StageTimes stageTimes_;
+};
+
+/// Builds the IISPH solver for a case: dimension and kernel from system/sphDict.
+std::unique_ptr<solvers::StepSolver> createIisphSolver(const std::filesystem::path& caseDir,
+                                                       const io::SphDict& sph, std::ostream& log);
+
+} // namespace sluice::iisph

@@ -1,0 +1,1 @@
+../../wcsph/damBreak2D/plotFront.py

@@ -1,0 +1,1 @@
+../../wcsph/hydrostaticTank2D/plotPressure.py
