@@ -59,11 +59,11 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
         solvers::failAtKey(sph.file, "viscosity", "solution",
                            "implicit viscosity is not available in iisphSolver yet; use explicit");
     }
-    const std::string wallType = sph.boundaryType.value_or("mirror");
-    if (wallType != "mirror") {
+    const std::string wallType = sph.boundaryType.value_or("adami");
+    if (wallType != "adami") {
         throw core::InputError(sph.file, sph.boundaryLine, "boundary.type",
                                "unknown boundary type '" + wallType +
-                                   "' for iisph; valid boundary types: mirror");
+                                   "' for iisph; valid boundary types: adami");
     }
     if (sph.kernel.smoothingLengthRatio > 1.6) {
         log << "Warning: " << sph.file << ": kernel.smoothingLengthRatio "

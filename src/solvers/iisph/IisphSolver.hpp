@@ -1,6 +1,7 @@
 #pragma once
 // IisphSolver: implicit incompressible SPH of Ihmsen, Cornelis, Solenthaler, Horvath & Teschner
-// (2014), formulation §5, walls by pressure mirroring. A step (Algorithm 2 of the paper):
+// (2014), formulation §5, walls by the pressure Adami et al. (2012) extrapolate
+// (extrapolateWallPressure.hpp). A step (Algorithm 2 of the paper):
 //
 //   updateNeighbours(); computeDensity(); computeNonPressureAcceleration();
 //   predictAdvection(dt); pressureSolve(dt); integration(dt);

@@ -18,7 +18,7 @@ broken() {
     entries=$((entries + 1))
     local c="$work/$name"
     cp -r "$here/base" "$c"
-    if [ "$app" = checkCase ] || [ "$app" = wcsphSolver ]; then
+    if [ "$app" = checkCase ] || [ "$app" = wcsphSolver ] || [ "$app" = iisphSolver ]; then
         (cd "$c" && particleGen >/dev/null 2>&1) || { echo "FAILED $name: the base case does not generate"; failed=$((failed + 1)); return; }
     fi
     local content
@@ -288,6 +288,24 @@ dimensions: 2
 time:
   endTime: 0.001
 YAML
+
+iisphDict() { # an IISPH sphDict with the given lines appended
+    printf 'solver: iisph\ndimensions: 2\nkernel:\n  type: wendlandC2\n  smoothingLengthRatio: 1.3\ntime:\n  endTime: 0.001\n  writeInterval: 0.0005\n%s\n' "$1"
+}
+
+broken iisphRefusesWcsphCase iisphSolver system/sphDict 1 "this case is for the wcsph solver; run wcsphSolver on it" < <(solverDict "")
+
+broken iisphArkode iisphSolver system/sphDict 10 "IISPH cannot use arkode" < <(iisphDict "integrator:
+  type: arkode")
+
+broken iisphTensileCorrection iisphSolver system/sphDict 10 "IISPH has no tensile correction" < <(iisphDict "tensileCorrection:
+  stabilityNegativeFactor: 0.2")
+
+broken iisphUnknownBoundary iisphSolver system/sphDict 10 "unknown boundary type 'dynamic' for iisph; valid boundary types: adami" < <(iisphDict "boundary:
+  type: dynamic")
+
+broken iisphRelaxationOutOfRange iisphSolver system/sphDict 10 "expected a number in (0, 1], found '1.5'" < <(iisphDict "pressureSolver:
+  relaxation: 1.5")
 
 broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'" < <(solverDict "equationOfState:
   pressureDegree: 0")
