@@ -6,3 +6,7 @@ sluice_set_warnings(neighbourSearch)
 add_executable(wcsphDamBreak3D wcsphDamBreak3D.cpp)
 target_link_libraries(wcsphDamBreak3D PRIVATE sluice::solvers)
 sluice_set_warnings(wcsphDamBreak3D)
+
+add_executable(iisphDamBreak3D iisphDamBreak3D.cpp)
+target_link_libraries(iisphDamBreak3D PRIVATE sluice::solvers)
+sluice_set_warnings(iisphDamBreak3D)

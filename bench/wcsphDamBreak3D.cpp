@@ -13,6 +13,7 @@
 #include "kernels/Kernels.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
 
+#include "BenchScene.hpp"
 #include "BenchUtil.hpp"
 #include <omp.h>
 
@@ -29,49 +30,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-solvers::CaseData<3> scene(int n, const std::string& kernel, double hOverDx) {
-    const double dx = 1.0 / n, g = 9.81, H = 2.0;
-    solvers::CaseData<3> c;
-    c.sph.dimensions = 3;
-    c.sph.kernel.type = kernel;
-    c.sph.kernel.smoothingLengthRatio = hOverDx;
-    c.soundSpeed = 10.0 * std::sqrt(2.0 * g * H);
-    c.sph.time.fixedDeltaT = 0.4 * dx / c.soundSpeed;
-    c.sph.time.endTime = 1.0;
-    c.fluid.gravity = Eigen::Vector3d(0.0, -g, 0.0);
-    c.particleSpacing = dx;
-    c.soundSpeedReason = "benchmark scene";
-    const eos::TaitEquationOfState tait(1000.0, c.soundSpeed, 7.0);
-    auto& set = c.start.particles;
-    const int layers = 3;
-    std::int64_t id = 0;
-    // Lattice i, j, k: x = -2 + i dx, y = j dx, z = -0.5 + k dx.
-    for (int k = -layers + 1; k <= n + layers - 1; ++k) {
-        for (int j = -layers + 1; j <= 3 * n; ++j) {
-            for (int i = -layers + 1; i <= 4 * n + layers - 1; ++i) {
-                const Eigen::Vector3d x(-2.0 + i * dx, j * dx, -0.5 + k * dx);
-                const bool wall = i <= 0 || i >= 4 * n || j <= 0 || k <= 0 || k >= n;
-                const bool water =
-                    i >= 1 && i <= n - 1 && j >= 1 && j <= 2 * n - 1 && k >= 1 && k <= n - 1;
-                if (wall) {
-                    set.add(x, Eigen::Vector3d::Zero(), 1000.0, 0.0, 1000.0 * dx * dx * dx,
-                            particles::Kind::wall, id++);
-                } else if (water) {
-                    const double p = 1000.0 * g * (H - x.y());
-                    const double rho = tait.density(p);
-                    set.add(x, Eigen::Vector3d::Zero(), rho, p, rho * dx * dx * dx,
-                            particles::Kind::fluid, id++);
-                }
-            }
-        }
-    }
-    return c;
-}
-
 template <class Kernel>
 void run(const char* label, int n, int steps, const std::string& kernel, double hOverDx) {
     const auto t0 = Clock::now();
-    auto data = scene(n, kernel, hOverDx);
+    auto data = bench::damBreakScene(n, kernel, hOverDx);
     std::stringstream log;
     wcsph::WcsphSolver<3, Kernel> solver(std::move(data), log);
     const double startup = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -24,6 +24,7 @@ namespace fs = std::filesystem;
 template <int Dim, class Kernel>
 IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream& log)
     : set_(std::move(data.start.particles))
+    , log_(&log)
     , W_(data.sph.kernel.smoothingLengthRatio * data.particleSpacing)
     , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph))
     , domain_(solvers::periodicDomain<Dim>(data.sph))
@@ -226,6 +227,13 @@ void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
     const solvers::StageTimer timer(stageTimes_.pressure);
     lastSolve_ = iisph::pressureSolve(set_, search_, W_, dt, sigma_, rho0_, gravity_, fluidCount_,
                                       pressureSettings_, fields_);
+    if (lastSolve_.relaxation < pressureSettings_.relaxation) {
+        *log_ << "Warning: t = " << core::formatNumber(time_)
+              << " s: the pressure solve diverged with relaxation "
+              << core::formatNumber(pressureSettings_.relaxation) << "; going on with "
+              << core::formatNumber(lastSolve_.relaxation) << "\n";
+        pressureSettings_.relaxation = lastSolve_.relaxation;
+    }
     iterationsTotal_ += lastSolve_.iterations;
 }
 

@@ -74,6 +74,7 @@ private:
     double latticeKernelSum() const;
 
     particles::ParticleSet<Dim> set_;
+    std::ostream* log_; ///< for the warnings of the step
     IisphFields<Dim> fields_;
     std::vector<Vec> viscousVelocity_;
     std::vector<double> zeros_;

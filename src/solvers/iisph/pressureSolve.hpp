@@ -19,6 +19,11 @@
 // least minIterations, or after maxIterations. The clamp at zero is the free surface. The
 // error counts |rho - rho0|: a signed sum let compressed and expanded particles cancel.
 //
+// omega = 0.5 (the paper's) diverged in 3D (the benchmark scene at n = 20, Wendland C2 at
+// h/dx = 1.3) and in 2D from h/dx = 1.7; 0.3 converged there. So when the error grows to twice
+// the smallest of the solve, omega is halved for the rest of it, and the solver starts the next
+// solves from the reduced value (it says so in its log).
+//
 // Example specification (system/sphDict):
 //   pressureSolver:
 //     relaxation: 0.5
@@ -44,6 +49,7 @@ struct PressureSolveSettings {
 struct PressureSolveResult {
     int iterations = 0;
     double densityError = 0.0; ///< mean relative density error of the last sweep [-]
+    double relaxation = 0.0;   ///< the relaxation the sweeps ended with
 };
 
 template <int Dim, class Kernel>
@@ -62,6 +68,8 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
         p[i] = set.kindOf(i) == particles::Kind::fluid ? warmStart * p[i] : 0.0;
     }
     PressureSolveResult result;
+    double omega = s.relaxation;
+    double smallestError = 0.0;
     for (int l = 0; l < s.maxIterations; ++l) {
         extrapolateWallPressure(set, search, W, gravity, p);
         pressureAcceleration(set, search, W, p, f.pressureAcceleration);
@@ -81,8 +89,7 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
             const double aii = f.aii[i];
             const double residual = rho0 - f.advectedDensity[i] - Ap;
             // a_ii < 0 wherever a particle has neighbours; an isolated one takes no pressure.
-            f.nextPressure[i] =
-                aii < 0.0 ? std::max(0.0, p[i] + s.relaxation / aii * residual) : 0.0;
+            f.nextPressure[i] = aii < 0.0 ? std::max(0.0, p[i] + omega / aii * residual) : 0.0;
             f.estimatedDensity[i] = f.advectedDensity[i] + Ap;
             if (p[i] > 0.0 || f.estimatedDensity[i] > rho0) {
                 errorSum += std::abs(f.estimatedDensity[i] - rho0);
@@ -96,10 +103,17 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
         }
         result.iterations = l + 1;
         result.densityError = errorSum / (static_cast<double>(fluidCount) * rho0);
+        // Divergence guard: an error grown to twice the smallest of this solve halves omega.
+        smallestError = l == 0 ? result.densityError : std::min(smallestError, result.densityError);
+        if (result.densityError > 2.0 * smallestError && omega > 0.05) {
+            omega *= 0.5;
+            smallestError = result.densityError;
+        }
         if (result.iterations >= s.minIterations && result.densityError <= s.maxDensityError) {
             break;
         }
     }
+    result.relaxation = omega;
     return result;
 }
 

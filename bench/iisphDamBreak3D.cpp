@@ -1,0 +1,105 @@
+// bench/iisphDamBreak3D: the benchmark scene of ../shared/docs/benchmark-scene.md with the IISPH
+// solver (BenchScene.hpp).
+//
+//   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose]   (defaults: 30 20 both)
+//
+// Mean density error 0.1 % (relaxation 0.5, 2 to 100 iterations), velocity-CFL time step
+// 0.3 h / max|v| capped at 5 ms, Morris viscosity (nu = 1e-6), Adami-extrapolated walls.
+// "like-for-like": cubic spline with h = dx (support 2 dx, as the peers' figures); "default":
+// Wendland C2 at h = 1.3 dx. Threads: OMP_NUM_THREADS. No output while stepping. Prints the
+// particle-steps per second, the pressure iterations per step and the cost of one iteration.
+
+#include "kernels/Kernels.hpp"
+#include "solvers/iisph/IisphSolver.hpp"
+
+#include "BenchScene.hpp"
+#include "BenchUtil.hpp"
+#include <omp.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+#include <string>
+
+using namespace sluice;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+template <class Kernel>
+void run(const char* label, int n, int steps, const std::string& kernel, double hOverDx,
+         bool verbose) {
+    const auto t0 = Clock::now();
+    auto data = bench::damBreakScene(n, kernel, hOverDx);
+    data.sph.solver = "iisph";
+    data.sph.time.fixedDeltaT.reset();
+    data.sph.time.maxDeltaT = 0.005;
+    data.sph.time.courantNumber = 0.3;
+    std::stringstream log;
+    iisph::IisphSolver<3, Kernel> solver(std::move(data), log);
+    const double startup = std::chrono::duration<double>(Clock::now() - t0).count();
+    const auto before = solver.stageTimes();
+    const long iterationsBefore = solver.pressureIterations();
+    double simulated = 0.0;
+    const auto t1 = Clock::now();
+    for (int s = 0; s < steps; ++s) {
+        const double dt = solver.stableTimeStep();
+        solver.advance(dt, solver.time() + dt);
+        simulated += dt;
+        if (verbose) {
+            const auto r = solver.report();
+            std::printf("  step %d: dt %.3g s, %d iterations, solver error %.3g %%, max speed %.3g "
+                        "m/s, compression max %.2f %%\n",
+                        s + 1, dt, solver.lastSolve().iterations,
+                        100.0 * solver.lastSolve().densityError, r.maxSpeed,
+                        100.0 * r.maxDensityError);
+        }
+    }
+    const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
+    const auto after = solver.stageTimes();
+    const double iterations = double(solver.pressureIterations() - iterationsBefore);
+    const double fluid = static_cast<double>(solver.fluidParticleCount());
+    const double pressureMs = after.pressure - before.pressure;
+    std::printf(
+        "%s: %s h/dx = %.1f, n = %d: %.0f fluid + %zu wall particles, %d threads, %d steps\n",
+        label, kernel.c_str(), hOverDx, n, fluid,
+        solver.particleCount() - solver.fluidParticleCount(), omp_get_max_threads(), steps);
+    std::printf("  fluid particle-steps/s %.3g   ms/step %.1f   mean dt %.3g s   start-up %.2f s\n",
+                fluid * steps / wall, 1e3 * wall / steps, simulated / steps, startup);
+    std::printf("  pressure iterations per step %.1f, ms per iteration %.1f\n", iterations / steps,
+                pressureMs / iterations);
+    if (const auto w = log.str().find("Warning"); w != std::string::npos) {
+        std::printf("  %s", log.str().substr(w, log.str().find('\n', w) - w + 1).c_str());
+    }
+    std::printf("  pairs per step %.3g (%.1f per particle)\n", solver.pairCount(),
+                solver.pairCount() / static_cast<double>(solver.particleCount()));
+    std::printf("  ms/step: neighbours %.1f  density %.1f  advection %.1f  pressure solve %.1f  "
+                "integration %.1f\n",
+                (after.neighbours - before.neighbours) / steps,
+                (after.density - before.density) / steps,
+                (after.advection - before.advection) / steps, pressureMs / steps,
+                (after.integration - before.integration) / steps);
+    const auto r = solver.report();
+    std::printf("  peak RSS %.0f MiB (%.0f bytes per particle); after %d steps max speed %.3g m/s, "
+                "compression mean %.3f %% max %.2f %%\n",
+                bench::peakMemoryMiB(),
+                bench::peakMemoryMiB() * 1048576.0 / static_cast<double>(solver.particleCount()),
+                steps, r.maxSpeed, 100.0 * r.meanDensityError, 100.0 * r.maxDensityError);
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const int n = argc > 1 ? std::atoi(argv[1]) : 30;
+    const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
+    const std::string which = argc > 3 ? argv[3] : "both";
+    const bool verbose = argc > 4 && std::string(argv[4]) == "verbose";
+    if (which == "both" || which == "likeForLike") {
+        run<kernels::CubicSpline<3>>("like-for-like", n, steps, "cubicSpline", 1.0, verbose);
+    }
+    if (which == "both" || which == "default") {
+        run<kernels::WendlandC2<3>>("default", n, steps, "wendlandC2", 1.3, verbose);
+    }
+    return 0;
+}
