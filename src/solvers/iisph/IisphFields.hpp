@@ -17,7 +17,6 @@ struct IisphFields {
     std::vector<double> aii;                  ///< diagonal of the pressure system [kg/(Pa m^3)]
     std::vector<Vec> pressureAcceleration;    ///< a^p of the current pressures [m/s^2]
     std::vector<double> nextPressure;         ///< p^{l+1} [Pa]
-    std::vector<double> estimatedDensity;     ///< rho* + (A p)_i of the last iteration [kg/m^3]
 
     void resize(std::size_t n) {
         nonPressureAcceleration.assign(n, Vec::Zero());
@@ -26,7 +25,6 @@ struct IisphFields {
         aii.assign(n, 0.0);
         pressureAcceleration.assign(n, Vec::Zero());
         nextPressure.assign(n, 0.0);
-        estimatedDensity.assign(n, 0.0);
     }
 };
 

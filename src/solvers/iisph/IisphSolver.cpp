@@ -8,6 +8,7 @@
 #include "models/viscosity/MorrisViscosity.hpp"
 #include "models/viscosity/NoViscosity.hpp"
 #include "solvers/common/StageTimer.hpp"
+#include "solvers/common/createSolver.hpp"
 #include "solvers/iisph/computeDensity.hpp"
 #include "solvers/iisph/integration.hpp"
 #include "solvers/iisph/predictAdvection.hpp"
@@ -171,11 +172,12 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::updateNeighbours() {
     const solvers::StageTimer timer(stageTimes_.neighbours);
     // Keep the particles in cell order (the pressures, the warm start, move with them), then
-    // list the neighbours.
+    // list the neighbours and evaluate their kernels once for the step (PairKernels.hpp).
     search_.build(set_.position);
     set_.reorder(search_.cellOrder());
     search_.adoptCellOrder();
     search_.listNeighbours(set_.position, set_.kind);
+    computePairKernels(set_, search_, W_, pairKernels_);
 }
 
 template <int Dim, class Kernel>
@@ -219,14 +221,15 @@ void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::predictAdvection(double dt) {
     const solvers::StageTimer timer(stageTimes_.advection);
-    iisph::predictAdvection(set_, search_, W_, dt, sigma_, rho0_, wallShares_, fields_);
+    iisph::prepareWallExtrapolation(set_, search_, pairKernels_, gravity_, walls_);
+    iisph::predictAdvection(set_, search_, pairKernels_, dt, sigma_, rho0_, fields_);
 }
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
     const solvers::StageTimer timer(stageTimes_.pressure);
-    lastSolve_ = iisph::pressureSolve(set_, search_, W_, dt, sigma_, rho0_, gravity_, fluidCount_,
-                                      pressureSettings_, fields_);
+    lastSolve_ = iisph::pressureSolve(set_, search_, pairKernels_, walls_, dt, sigma_, rho0_,
+                                      fluidCount_, pressureSettings_, fields_);
     if (lastSolve_.relaxation < pressureSettings_.relaxation) {
         *log_ << "Warning: t = " << core::formatNumber(time_)
               << " s: the pressure solve diverged with relaxation "
@@ -240,7 +243,7 @@ void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::integration(double dt) {
     const solvers::StageTimer timer(stageTimes_.integration);
-    iisph::integration(set_, search_, W_, dt, gravity_, fields_, domain_);
+    iisph::integration(set_, search_, pairKernels_, walls_, dt, fields_, domain_);
 }
 
 template <int Dim, class Kernel>
@@ -282,30 +285,9 @@ void IisphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
     io::writeTimeDirectory<Dim>(caseDir, goodTime_, goodSet_, dx_);
 }
 
-namespace {
-
-template <int Dim>
-std::unique_ptr<solvers::StepSolver> create(solvers::CaseData<Dim> data, std::ostream& log) {
-    switch (kernels::kernelTypeFromName(data.sph.kernel.type)) {
-    case kernels::KernelType::cubicSpline:
-        return std::make_unique<IisphSolver<Dim, kernels::CubicSpline<Dim>>>(std::move(data), log);
-    case kernels::KernelType::wendlandC2:
-        return std::make_unique<IisphSolver<Dim, kernels::WendlandC2<Dim>>>(std::move(data), log);
-    case kernels::KernelType::quinticSpline:
-        return std::make_unique<IisphSolver<Dim, kernels::QuinticSpline<Dim>>>(std::move(data),
-                                                                               log);
-    }
-    throw std::logic_error("unhandled kernel type");
-}
-
-} // namespace
-
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,
                                                        const io::SphDict& sph, std::ostream& log) {
-    if (sph.dimensions == 2) {
-        return create<2>(solvers::loadCase<2>(caseDir, sph), log);
-    }
-    return create<3>(solvers::loadCase<3>(caseDir, sph), log);
+    return solvers::createSolver<IisphSolver>(caseDir, sph, log);
 }
 
 template class IisphSolver<2, kernels::CubicSpline<2>>;

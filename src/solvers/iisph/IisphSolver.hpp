@@ -3,7 +3,7 @@
 // (2014), formulation §5, walls by the pressure Adami et al. (2012) extrapolate
 // (extrapolateWallPressure.hpp). A step (Algorithm 2 of the paper):
 //
-//   updateNeighbours(); computeDensity(); computeNonPressureAcceleration();
+//   updateNeighbours() (with the pair kernels); computeDensity(); computeNonPressureAcceleration();
 //   predictAdvection(dt); pressureSolve(dt); integration(dt);
 //
 // No tensile correction (the seed says so); the time step is the velocity CFL of the decisions
@@ -21,6 +21,8 @@
 #include "solvers/common/Diagnostics.hpp"
 #include "solvers/common/StepSolver.hpp"
 #include "solvers/iisph/IisphFields.hpp"
+#include "solvers/iisph/PairKernels.hpp"
+#include "solvers/iisph/extrapolateWallPressure.hpp"
 #include "solvers/iisph/pressureSolve.hpp"
 
 #include <iosfwd>
@@ -76,6 +78,8 @@ private:
     particles::ParticleSet<Dim> set_;
     std::ostream* log_; ///< for the warnings of the step
     IisphFields<Dim> fields_;
+    PairKernels<Dim> pairKernels_;
+    WallExtrapolation walls_;
     std::vector<Vec> viscousVelocity_;
     std::vector<double> zeros_;
     std::vector<Vec> scratchVec_;
@@ -98,8 +102,7 @@ private:
     double eta2_;
     double clearyFactor_;
     double viscousStiffness_ = 1.0;
-    double wallShares_ = 2.0; ///< see predictAdvection.hpp
-    double sigma_ = 1.0;      ///< dx^d sum_lattice W (computeDensity.hpp)
+    double sigma_ = 1.0; ///< dx^d sum_lattice W (computeDensity.hpp)
     double courant_;
     double maxDeltaT_;
     std::optional<double> fixedDeltaT_;

@@ -10,24 +10,70 @@
 // down the wall and set the tank circulating at 1 m/s within 0.5 s, while the pressure solve
 // converged (density is blind to shear). p_w is affine in the fluid pressures, so the Jacobi
 // sweeps recompute it from the current iterate; the solution is that of the affine system.
+// The parts that do not depend on the pressures, sum_f W_wf and the gravity term, are taken
+// once per step (WallExtrapolation).
 
-#include "models/boundary/AdamiWall.hpp"
+#include "solvers/iisph/PairKernels.hpp"
+
+#include <algorithm>
+#include <vector>
 
 namespace sluice::iisph {
 
-template <int Dim, class Kernel>
+struct WallExtrapolation {
+    std::vector<double> sumW;        ///< sum_f W_wf [1/m^d]
+    std::vector<double> hydrostatic; ///< g . sum_f rho_f r_wf W_wf [Pa/m^d]
+};
+
+template <int Dim>
+void prepareWallExtrapolation(const particles::ParticleSet<Dim>& set,
+                              const particles::NeighbourSearch<Dim>& search,
+                              const PairKernels<Dim>& k,
+                              const Eigen::Matrix<double, Dim, 1>& gravity, WallExtrapolation& e) {
+    const auto n = static_cast<std::ptrdiff_t>(set.size());
+    e.sumW.assign(set.size(), 0.0);
+    e.hydrostatic.assign(set.size(), 0.0);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t w = 0; w < n; ++w) {
+        if (set.kindOf(w) == particles::Kind::fluid) {
+            continue;
+        }
+        const auto list = search.neighbours(w);
+        const auto weights = k.weights(w);
+        double sumW = 0.0, hydrostatic = 0.0;
+        for (std::size_t j = 0; j < list.size(); ++j) {
+            const auto f = list[j];
+            sumW += weights[j];
+            hydrostatic += set.density[f] * weights[j] *
+                           gravity.dot(search.separation(set.position[w], set.position[f]));
+        }
+        e.sumW[w] = sumW;
+        e.hydrostatic[w] = hydrostatic;
+    }
+}
+
+template <int Dim>
 void extrapolateWallPressure(const particles::ParticleSet<Dim>& set,
-                             const particles::NeighbourSearch<Dim>& search, const Kernel& W,
-                             const Eigen::Matrix<double, Dim, 1>& gravity,
+                             const particles::NeighbourSearch<Dim>& search,
+                             const PairKernels<Dim>& k, const WallExtrapolation& e,
                              std::vector<double>& pressure) {
     const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t w = 0; w < n; ++w) {
-        if (set.kindOf(w) != particles::Kind::fluid) {
-            const auto sums =
-                models::adamiSums(set, search, W, pressure, static_cast<std::size_t>(w));
-            pressure[w] = std::max(0.0, sums.wallPressure(gravity));
+        if (set.kindOf(w) == particles::Kind::fluid) {
+            continue;
         }
+        if (e.sumW[w] <= 0.0) {
+            pressure[w] = 0.0;
+            continue;
+        }
+        const auto list = search.neighbours(w);
+        const auto weights = k.weights(w);
+        double sumP = 0.0;
+        for (std::size_t j = 0; j < list.size(); ++j) {
+            sumP += pressure[list[j]] * weights[j];
+        }
+        pressure[w] = std::max(0.0, (sumP + e.hydrostatic[w]) / e.sumW[w]);
     }
 }
 

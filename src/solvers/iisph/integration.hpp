@@ -15,12 +15,13 @@
 
 namespace sluice::iisph {
 
-template <int Dim, class Kernel>
+template <int Dim>
 void integration(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
-                 const Kernel& W, double dt, const Eigen::Matrix<double, Dim, 1>& gravity,
+                 const PairKernels<Dim>& k, const WallExtrapolation& walls, double dt,
                  IisphFields<Dim>& f, const std::optional<particles::PeriodicDomain<Dim>>& domain) {
-    extrapolateWallPressure(set, search, W, gravity, set.pressure);
-    pressureAcceleration(set, search, W, set.pressure, f.pressureAcceleration);
+    // The pressures of the last sweep (the sweep's own a^p was that of the one before).
+    extrapolateWallPressure(set, search, k, walls, set.pressure);
+    pressureAcceleration(set, search, k, set.pressure, f.pressureAcceleration);
     const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {

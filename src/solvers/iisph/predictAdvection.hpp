@@ -21,18 +21,20 @@
 // 2 shares of p_i / rho_i^2, as if the wall mirrored p_i). Overestimating |a_ii| only shortens the
 // Jacobi steps; the solution is unchanged.
 
-#include "particles/NeighbourSearch.hpp"
-#include "particles/ParticleSet.hpp"
 #include "solvers/iisph/IisphFields.hpp"
+#include "solvers/iisph/PairKernels.hpp"
 
 #include <algorithm>
 
 namespace sluice::iisph {
 
-template <int Dim, class Kernel>
+/// Shares of p_i / rho_i^2 that a_ii counts for a wall neighbour (see above).
+inline constexpr double wallShares = 2.0;
+
+template <int Dim>
 void predictAdvection(const particles::ParticleSet<Dim>& set,
-                      const particles::NeighbourSearch<Dim>& search, const Kernel& W, double dt,
-                      double sigma, double rho0, double wallShares, IisphFields<Dim>& f) {
+                      const particles::NeighbourSearch<Dim>& search, const PairKernels<Dim>& k,
+                      double dt, double sigma, double rho0, IisphFields<Dim>& f) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
     const double dt2 = dt * dt;
@@ -49,22 +51,23 @@ void predictAdvection(const particles::ParticleSet<Dim>& set,
         }
         const double rhoi = set.density[i];
         const Vec vi = f.advectedVelocity[i];
+        const auto list = search.neighbours(i);
+        const auto gradients = k.gradients(i);
         Vec sumGrad = Vec::Zero();
         double divergence = 0.0;
-        for (const auto b : search.neighbours(i)) {
-            const Vec rib = search.separation(set.position[i], set.position[b]);
-            const Vec gradW = W.F(rib.norm()) * rib;
+        for (std::size_t j = 0; j < list.size(); ++j) {
+            const auto b = list[j];
             const double share = set.kindOf(b) == particles::Kind::fluid ? 1.0 : wallShares;
-            sumGrad += (share * set.mass[b]) * gradW;
-            divergence += set.mass[b] * (vi - f.advectedVelocity[b]).dot(gradW);
+            sumGrad += (share * set.mass[b]) * gradients[j];
+            divergence += set.mass[b] * (vi - f.advectedVelocity[b]).dot(gradients[j]);
         }
         f.advectedDensity[i] = std::max(rhoi, rho0) + dt / sigma * divergence;
         const Vec dii = (-dt2 / (rhoi * rhoi)) * sumGrad;
         const double djiScale = dt2 * set.mass[i] / (rhoi * rhoi); // d_ji = djiScale grad W_ij
         double aii = 0.0;
-        for (const auto b : search.neighbours(i)) {
-            const Vec rib = search.separation(set.position[i], set.position[b]);
-            const Vec gradW = W.F(rib.norm()) * rib;
+        for (std::size_t j = 0; j < list.size(); ++j) {
+            const auto b = list[j];
+            const Vec& gradW = gradients[j];
             if (set.kindOf(b) == particles::Kind::fluid) {
                 aii += set.mass[b] * (dii - djiScale * gradW).dot(gradW);
             } else {

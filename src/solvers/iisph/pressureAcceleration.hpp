@@ -7,16 +7,15 @@
 // walls taking the pressure extrapolateWallPressure gives them and rho_b = rho0. Walls get no
 // pressure acceleration. Used by every Jacobi sweep and by the final integration.
 
-#include "particles/NeighbourSearch.hpp"
-#include "particles/ParticleSet.hpp"
+#include "solvers/iisph/PairKernels.hpp"
 
 #include <vector>
 
 namespace sluice::iisph {
 
-template <int Dim, class Kernel>
+template <int Dim>
 void pressureAcceleration(const particles::ParticleSet<Dim>& set,
-                          const particles::NeighbourSearch<Dim>& search, const Kernel& W,
+                          const particles::NeighbourSearch<Dim>& search, const PairKernels<Dim>& k,
                           const std::vector<double>& pressure,
                           std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
@@ -29,11 +28,13 @@ void pressureAcceleration(const particles::ParticleSet<Dim>& set,
         }
         const double rhoi = set.density[i];
         const double pi = pressure[i] / (rhoi * rhoi);
+        const auto list = search.neighbours(i);
+        const auto gradients = k.gradients(i);
         Vec a = Vec::Zero();
-        for (const auto b : search.neighbours(i)) {
-            const Vec rib = search.separation(set.position[i], set.position[b]);
+        for (std::size_t j = 0; j < list.size(); ++j) {
+            const auto b = list[j];
             const double rhob = set.density[b];
-            a -= (set.mass[b] * (pi + pressure[b] / (rhob * rhob)) * W.F(rib.norm())) * rib;
+            a -= (set.mass[b] * (pi + pressure[b] / (rhob * rhob))) * gradients[j];
         }
         acceleration[i] = a;
     }

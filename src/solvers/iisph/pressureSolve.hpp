@@ -52,12 +52,12 @@ struct PressureSolveResult {
     double relaxation = 0.0;   ///< the relaxation the sweeps ended with
 };
 
-template <int Dim, class Kernel>
-PressureSolveResult
-pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
-              const Kernel& W, double dt, double sigma, double rho0,
-              const Eigen::Matrix<double, Dim, 1>& gravity, std::size_t fluidCount,
-              const PressureSolveSettings& s, IisphFields<Dim>& f) {
+template <int Dim>
+PressureSolveResult pressureSolve(particles::ParticleSet<Dim>& set,
+                                  const particles::NeighbourSearch<Dim>& search,
+                                  const PairKernels<Dim>& k, const WallExtrapolation& walls,
+                                  double dt, double sigma, double rho0, std::size_t fluidCount,
+                                  const PressureSolveSettings& s, IisphFields<Dim>& f) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
     const double dt2 = dt * dt;
@@ -71,8 +71,8 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
     double omega = s.relaxation;
     double smallestError = 0.0;
     for (int l = 0; l < s.maxIterations; ++l) {
-        extrapolateWallPressure(set, search, W, gravity, p);
-        pressureAcceleration(set, search, W, p, f.pressureAcceleration);
+        extrapolateWallPressure(set, search, k, walls, p);
+        pressureAcceleration(set, search, k, p, f.pressureAcceleration);
         double errorSum = 0.0;
 #pragma omp parallel for schedule(static) reduction(+ : errorSum)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
@@ -80,19 +80,21 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
                 continue;
             }
             const Vec ai = f.pressureAcceleration[i];
+            const auto list = search.neighbours(i);
+            const auto gradients = k.gradients(i);
             double Ap = 0.0;
-            for (const auto b : search.neighbours(i)) {
-                const Vec rib = search.separation(set.position[i], set.position[b]);
-                Ap += set.mass[b] * (ai - f.pressureAcceleration[b]).dot(W.F(rib.norm()) * rib);
+            for (std::size_t j = 0; j < list.size(); ++j) {
+                const auto b = list[j];
+                Ap += set.mass[b] * (ai - f.pressureAcceleration[b]).dot(gradients[j]);
             }
             Ap *= dt2 / sigma;
             const double aii = f.aii[i];
             const double residual = rho0 - f.advectedDensity[i] - Ap;
             // a_ii < 0 wherever a particle has neighbours; an isolated one takes no pressure.
             f.nextPressure[i] = aii < 0.0 ? std::max(0.0, p[i] + omega / aii * residual) : 0.0;
-            f.estimatedDensity[i] = f.advectedDensity[i] + Ap;
-            if (p[i] > 0.0 || f.estimatedDensity[i] > rho0) {
-                errorSum += std::abs(f.estimatedDensity[i] - rho0);
+            const double estimatedDensity = f.advectedDensity[i] + Ap; // what p^l gives
+            if (p[i] > 0.0 || estimatedDensity > rho0) {
+                errorSum += std::abs(estimatedDensity - rho0);
             }
         }
 #pragma omp parallel for schedule(static)

@@ -10,6 +10,7 @@
 #include "models/viscosity/MorrisViscosity.hpp"
 #include "models/viscosity/NoViscosity.hpp"
 #include "solvers/common/StageTimer.hpp"
+#include "solvers/common/createSolver.hpp"
 #include "solvers/wcsph/computeAcceleration.hpp"
 #include "solvers/wcsph/computeDensityRate.hpp"
 
@@ -310,30 +311,9 @@ void WcsphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
         extras(good_.acceleration, good_.densityRate, good_.maxViscousRate));
 }
 
-namespace {
-
-template <int Dim>
-std::unique_ptr<solvers::StepSolver> create(solvers::CaseData<Dim> data, std::ostream& log) {
-    switch (kernels::kernelTypeFromName(data.sph.kernel.type)) {
-    case kernels::KernelType::cubicSpline:
-        return std::make_unique<WcsphSolver<Dim, kernels::CubicSpline<Dim>>>(std::move(data), log);
-    case kernels::KernelType::wendlandC2:
-        return std::make_unique<WcsphSolver<Dim, kernels::WendlandC2<Dim>>>(std::move(data), log);
-    case kernels::KernelType::quinticSpline:
-        return std::make_unique<WcsphSolver<Dim, kernels::QuinticSpline<Dim>>>(std::move(data),
-                                                                               log);
-    }
-    throw std::logic_error("unhandled kernel type");
-}
-
-} // namespace
-
 std::unique_ptr<solvers::StepSolver> createWcsphSolver(const fs::path& caseDir,
                                                        const io::SphDict& sph, std::ostream& log) {
-    if (sph.dimensions == 2) {
-        return create<2>(solvers::loadCase<2>(caseDir, sph), log);
-    }
-    return create<3>(solvers::loadCase<3>(caseDir, sph), log);
+    return solvers::createSolver<WcsphSolver>(caseDir, sph, log);
 }
 
 template class WcsphSolver<2, kernels::CubicSpline<2>>;
