@@ -7,6 +7,8 @@
 //   break (DamBreak.hpp: 5 % each); the mean time step is at least 10 times WCSPH's on the same
 //   particles with soundSpeed: auto (tutorials/wcsph/damBreak2D, run here too); in every step
 //   the mean compression is at most 0.1 % and the largest at most 1 %.
+// - the divergence guard of pressureSolve.hpp: the tank at h/dx = 2, where relaxation 0.5
+//   diverged in the second step, runs 0.3 s with the relaxation halved, compression at most 0.1 %.
 
 #include "DamBreak.hpp"
 #include "ValidationCase.hpp"
@@ -130,4 +132,27 @@ TEST(IisphDamBreak, FollowsMartinMoyceWithTenTimesTheWcsphStep) {
     EXPECT_GE(iisphMeanStep, 10.0 * wcsphMeanStep);
     EXPECT_LE(stats.worstMeanCompression, 0.001);
     EXPECT_LE(stats.worstMaxCompression, 0.01);
+}
+
+TEST(IisphPressureSolve, DivergenceGuardHalvesTheRelaxationAndTheTankStaysAtRest) {
+    validation::ValidationCase c("iisph/hydrostaticTank2D", "iisph_guard");
+    c.set("system/sphDict", "kernel.smoothingLengthRatio", "2.0");
+    c.generate<2>();
+    std::stringstream log;
+    iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
+    StepStatistics stats;
+    const int rc = validation::run(solver, 0.3, 0.05, log, [&](double, bool) {
+        stats.add(solver.report(), solver.lastSolve().iterations);
+    });
+    ASSERT_EQ(rc, 0) << log.str();
+    std::printf("iisph guard, h/dx = 2: relaxation ended at %.3g, worst mean compression of a step "
+                "%.3f %%, worst particle %.2f %%, %.1f iterations per step, final max speed %.3g "
+                "m/s\n",
+                solver.lastSolve().relaxation, 100.0 * stats.worstMeanCompression,
+                100.0 * stats.worstMaxCompression, double(stats.iterations) / double(stats.steps),
+                solver.report().maxSpeed);
+    EXPECT_NE(log.str().find("the pressure solve diverged with relaxation 0.5"), std::string::npos);
+    EXPECT_LT(solver.lastSolve().relaxation, 0.5);
+    EXPECT_LE(stats.worstMeanCompression, 0.001);
+    EXPECT_LT(solver.report().maxSpeed, 0.1);
 }

@@ -32,9 +32,9 @@ struct AdamiSums {
     Vec densityOffset = Vec::Zero();
     Vec velocity = Vec::Zero();
 
-    /// p_w for a wall accelerating at wallAcceleration (0 where no fluid is near).
-    double wallPressure(const Vec& gravity, const Vec& wallAcceleration = Vec::Zero()) const {
-        return W > 0.0 ? (pressure + (gravity - wallAcceleration).dot(densityOffset)) / W : 0.0;
+    /// p_w of a wall that does not accelerate (0 where no fluid is near).
+    double wallPressure(const Vec& gravity) const {
+        return W > 0.0 ? (pressure + gravity.dot(densityOffset)) / W : 0.0;
     }
 };
 

@@ -18,8 +18,14 @@
 
 namespace sluice::solvers {
 
+/// How a step's density error is measured: |rho/rho0 - 1| (a weakly compressible fluid), or
+/// the compression max(0, rho/rho0 - 1) (an incompressible solver's summed density, whose
+/// shortfall at a free surface is the kernel's cut-off, not an error).
+enum class DensityError { absolute, compression };
+
 template <int Dim>
-StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0) {
+StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0,
+                       DensityError measure = DensityError::absolute) {
     StepReport r;
     double sum = 0.0;
     double maxSpeed2 = 0.0;
@@ -31,7 +37,8 @@ StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0) {
         if (set.kindOf(i) != particles::Kind::fluid) {
             continue;
         }
-        const double e = std::abs(set.density[i] / rho0 - 1.0);
+        const double d = set.density[i] / rho0 - 1.0;
+        const double e = measure == DensityError::absolute ? std::abs(d) : std::max(0.0, d);
         sum += e;
         ++count;
         maxError = std::max(maxError, e);

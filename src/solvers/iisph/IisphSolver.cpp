@@ -70,8 +70,8 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     if (sph.kernel.smoothingLengthRatio > 1.6) {
         log << "Warning: " << sph.file << ": kernel.smoothingLengthRatio "
             << core::formatNumber(sph.kernel.smoothingLengthRatio)
-            << " is above 1.6; the relaxed Jacobi pressure solve diverged at 1.7 and 2.0 in our "
-               "tests (1.3 to 1.5 work)\n";
+            << " is above 1.6: with relaxation 0.5 the pressure solve diverged at 1.7 and 2.0 "
+               "in our tests, and the solver halves the relaxation when it does\n";
     }
     pressureSettings_ = {sph.pressureSolver.relaxation, sph.pressureSolver.maxDensityError,
                          sph.pressureSolver.minIterations, sph.pressureSolver.maxIterations};
@@ -248,20 +248,7 @@ void IisphSolver<Dim, Kernel>::integration(double dt) {
 
 template <int Dim, class Kernel>
 solvers::StepReport IisphSolver<Dim, Kernel>::report() const {
-    // The density error of an incompressible solver is its compression, max(0, rho/rho0 - 1):
-    // the summed density's shortfall at the free surface is the kernel's cut-off, not an error.
-    solvers::StepReport r;
-    double sum = 0.0;
-    for (std::size_t i = 0; i < set_.size(); ++i) {
-        if (set_.kindOf(i) != particles::Kind::fluid) {
-            continue;
-        }
-        r.maxSpeed = std::max(r.maxSpeed, set_.velocity[i].norm());
-        const double compression = std::max(0.0, set_.density[i] / rho0_ - 1.0);
-        sum += compression;
-        r.maxDensityError = std::max(r.maxDensityError, compression);
-    }
-    r.meanDensityError = fluidCount_ > 0 ? sum / static_cast<double>(fluidCount_) : 0.0;
+    auto r = solvers::fluidReport(set_, rho0_, solvers::DensityError::compression);
     char extra[96];
     std::snprintf(extra, sizeof extra, "  pressureIterations = %d  solverDensityError = %.2g %%",
                   lastSolve_.iterations, 100.0 * lastSolve_.densityError);
