@@ -2,8 +2,6 @@
 
 #include "core/Strings.hpp"
 #include "io/TimeDirectories.hpp"
-#include "models/boundary/AdamiWall.hpp"
-#include "models/pressure/MonaghanTensileCorrection.hpp"
 #include "models/viscosity/ClearyViscosity.hpp"
 #include "models/viscosity/MorrisViscosity.hpp"
 #include "models/viscosity/NoViscosity.hpp"
@@ -11,8 +9,8 @@
 #include "solvers/common/createSolver.hpp"
 #include "solvers/iisph/computeDensity.hpp"
 #include "solvers/iisph/integration.hpp"
+#include "solvers/iisph/nonPressureAcceleration.hpp"
 #include "solvers/iisph/predictAdvection.hpp"
-#include "solvers/wcsph/computeAcceleration.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -82,7 +80,6 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     const std::size_t n = set_.size();
     fields_.resize(n);
     viscousVelocity_.assign(n, Vec::Zero());
-    zeros_.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i) {
         fluidCount_ += set_.kindOf(i) == particles::Kind::fluid ? 1 : 0;
     }
@@ -184,44 +181,29 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::computeDensity() {
     const solvers::StageTimer timer(stageTimes_.density);
     iisph::computeDensity(set_, search_, W_, sigma_);
+    // The wall weights' sums and gravity terms, which need this density.
+    iisph::prepareWallExtrapolation(set_, search_, pairKernels_, gravity_, walls_);
 }
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
     const solvers::StageTimer timer(stageTimes_.advection);
-    // Gravity and viscosity (Morris 3-19 or Cleary 3-20, walls no-slip): the
-    // WCSPH acceleration loop with no pressure and no tensile term.
-    const auto n = static_cast<std::ptrdiff_t>(set_.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        if (set_.kindOf(i) == particles::Kind::fluid) {
-            viscousVelocity_[i] = set_.velocity[i];
-            continue;
-        }
-        // No-slip: the wall's velocity mirrored through the fluid's (Adami et al. 2012).
-        const auto s = models::adamiSums(set_, search_, W_, set_.pressure, std::size_t(i));
-        viscousVelocity_[i] =
-            s.W > 0.0 ? Vec(2.0 * set_.velocity[i] - s.velocity / s.W) : set_.velocity[i];
-    }
-    const wcsph::AccelerationInputs<Dim> in{set_, search_, viscousVelocity_, zeros_, zeros_, eta2_};
-    const models::MonaghanTensileCorrection none(4.0, 0.0, 0.0, 1.0);
-    auto& a = fields_.nonPressureAcceleration;
+    const auto run = [&](const auto& viscosity) {
+        iisph::nonPressureAcceleration(set_, search_, pairKernels_, walls_, viscosity, gravity_,
+                                       viscousVelocity_, fields_.nonPressureAcceleration);
+    };
     if (viscosityModel_ == "morris") {
-        wcsph::computeAcceleration<Dim, Kernel>(in, W_, models::MorrisViscosity(mu_, eta2_, 0.0),
-                                                none, gravity_, a);
+        run(models::MorrisViscosity(mu_, eta2_, clearyFactor_));
     } else if (viscosityModel_ == "cleary") {
-        wcsph::computeAcceleration<Dim, Kernel>(
-            in, W_, models::ClearyViscosity(mu_, eta2_, clearyFactor_), none, gravity_, a);
+        run(models::ClearyViscosity(mu_, eta2_, clearyFactor_));
     } else {
-        wcsph::computeAcceleration<Dim, Kernel>(in, W_, models::NoViscosity(mu_, eta2_, 0.0), none,
-                                                gravity_, a);
+        run(models::NoViscosity(mu_, eta2_, clearyFactor_));
     }
 }
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::predictAdvection(double dt) {
     const solvers::StageTimer timer(stageTimes_.advection);
-    iisph::prepareWallExtrapolation(set_, search_, pairKernels_, gravity_, walls_);
     iisph::predictAdvection(set_, search_, pairKernels_, dt, sigma_, rho0_, fields_);
 }
 

@@ -81,8 +81,6 @@ private:
     PairKernels<Dim> pairKernels_;
     WallExtrapolation walls_;
     std::vector<Vec> viscousVelocity_;
-    std::vector<double> zeros_;
-    std::vector<Vec> scratchVec_;
     particles::ParticleSet<Dim> goodSet_;
     double goodTime_ = 0.0;
 
