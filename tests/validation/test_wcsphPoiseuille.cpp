@@ -2,10 +2,17 @@
 // 1997) between no-slip plates 1 mm apart, nu = 1e-6 m^2/s, body force 2e-4 m/s^2, against the
 // series solution (refdata/analytic.py, poiseuille_transient). For Morris and for Cleary
 // viscosity at three resolutions: the profile is within 3 % of u_max at t = 0.0225 s and
-// 0.1125 s and within 2 % at t = 1 s (steady to 5e-5), and the error falls as dx does.
+// 0.1125 s and within 2 % at t = 1 s (steady to 5e-5), and the error falls as dx does. The same
+// for the IISPH solver, whose viscous terms are its own loop
+// (solvers/iisph/nonPressureAcceleration.hpp). IISPH's steady error has a floor that the
+// transient's does not: at the viscous time step (3.5e-5 s at L/dx = 40) the solve turns the
+// summed density's wobble as sheared rows pass (3e-6 of rho0) into a uniform pressure of
+// 0.01-0.05 Pa, which the symmetric gradient on the sheared lattice turns into a drag; the
+// profile at 1 s is then up to 1.9 % slow (Cleary, L/dx = 40) where it is 0.35 % at L/dx = 20.
 
 #include "ValidationCase.hpp"
 #include "kernels/WendlandC2.hpp"
+#include "solvers/iisph/IisphSolver.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
 
 #include <gtest/gtest.h>
@@ -47,8 +54,12 @@ std::string exact(double x) {
     return buffer;
 }
 
-Errors run(const std::string& model, int n, double hOverDx, int layers, double clearyFactor) {
-    validation::ValidationCase c("wcsph/poiseuille2D", "poiseuille_" + model + std::to_string(n));
+template <class Solver>
+Errors run(const std::string& solverName, const std::string& model, int n, double hOverDx,
+           int layers, double clearyFactor) {
+    validation::ValidationCase c("wcsph/poiseuille2D",
+                                 "poiseuille_" + solverName + model + std::to_string(n));
+    c.set("system/sphDict", "solver", solverName);
     const double dx = L / n, length = 16 * dx;
     const std::string box = "{min: [0, 0], max: [" + exact(length) + ", 0.001]}";
     c.set("system/particleDict", "particleSpacing", exact(dx));
@@ -64,7 +75,7 @@ Errors run(const std::string& model, int n, double hOverDx, int layers, double c
     c.set("system/sphDict", "viscosity.clearyFactor", exact(clearyFactor));
     c.generate<2>();
     std::stringstream log;
-    wcsph::WcsphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>(), log);
+    Solver solver(c.load<2>(solverName), log);
     Errors e;
     const int rc = validation::run(solver, 1.0, 0.0225, log, [&](double t, bool sample) {
         const bool early = std::abs(t - 0.0225) < 1e-9, transient = std::abs(t - 0.1125) < 1e-9;
@@ -90,18 +101,20 @@ Errors run(const std::string& model, int n, double hOverDx, int layers, double c
     });
     EXPECT_EQ(rc, 0) << log.str();
     std::printf(
-        "poiseuille2D %s, L/dx = %d, h/dx = %.1f: max error / u_max %.2f %% (t = 0.0225 s), "
+        "poiseuille2D %s %s, L/dx = %d, h/dx = %.1f: max error / u_max %.2f %% (t = 0.0225 s), "
         "%.2f %% (0.1125 s, RMS %.3f %%), %.2f %% (1 s)\n",
-        model.c_str(), n, hOverDx, 100 * e.early, 100 * e.transient, 100 * e.transientRms,
-        100 * e.steady);
+        solverName.c_str(), model.c_str(), n, hOverDx, 100 * e.early, 100 * e.transient,
+        100 * e.transientRms, 100 * e.steady);
     return e;
 }
 
+template <class Solver = wcsph::WcsphSolver<2, kernels::WendlandC2<2>>>
 void checkConvergence(const std::string& model, double hOverDx, int layers, double clearyFactor,
-                      const std::vector<int>& resolutions) {
+                      const std::vector<int>& resolutions,
+                      const std::string& solverName = "wcsph") {
     std::vector<Errors> errors;
     for (const int n : resolutions) {
-        errors.push_back(run(model, n, hOverDx, layers, clearyFactor));
+        errors.push_back(run<Solver>(solverName, model, n, hOverDx, layers, clearyFactor));
         EXPECT_LT(errors.back().early, 0.03);
         EXPECT_LT(errors.back().transient, 0.03);
         EXPECT_LT(errors.back().steady, 0.02);
@@ -126,6 +139,16 @@ TEST(WcsphPoiseuille, MorrisMatchesTheStartUpSolutionAndConverges) {
 
 TEST(WcsphPoiseuille, ClearyMatchesTheStartUpSolutionAndConverges) {
     checkConvergence("cleary", 1.3, 3, 4.963, {10, 20, 40});
+}
+
+TEST(IisphPoiseuille, MorrisMatchesTheStartUpSolutionAndConverges) {
+    checkConvergence<iisph::IisphSolver<2, kernels::WendlandC2<2>>>("morris", 1.5, 3, 4.963,
+                                                                    {20, 40, 80}, "iisph");
+}
+
+TEST(IisphPoiseuille, ClearyMatchesTheStartUpSolutionAndConverges) {
+    checkConvergence<iisph::IisphSolver<2, kernels::WendlandC2<2>>>("cleary", 1.3, 3, 4.963,
+                                                                    {10, 20, 40}, "iisph");
 }
 
 TEST(WcsphPoiseuille, ClearyDefaultFactorIsCalibratedIn3D) {
