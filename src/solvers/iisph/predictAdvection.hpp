@@ -3,7 +3,8 @@
 // to 6), once the non-pressure accelerations a_np (gravity and viscosity) are known:
 //
 //   v*_i   = v_i + dt a_np,i                                                         (3-77)
-//   rho*_i = max(rho_i, rho0) + dt / sigma sum_b m_b (v*_i - v*_b) . grad W_ib       (3-76)
+//   rho*_i = rho^s_i + dt / sigma sum_b m_b (v*_i - v*_b) . grad W_ib                (3-76)
+//   rho^s_i = max(rho_i, rho0) where rho_i >= rho0 / 2, rho_i elsewhere
 //   d_ii   = -dt^2 / rho_i^2 (sum_j m_j grad W_ij + s sum_k m_k grad W_ik)           [m/Pa]
 //   a_ii   = 1 / sigma [sum_j m_j (d_ii - d_ji) . grad W_ij + sum_k m_k d_ii . grad W_ik],
 //            d_ji = dt^2 m_i / rho_i^2 grad W_ij
@@ -15,7 +16,11 @@
 // not expanded. With rho_i there the top rows took no pressure until they had sunk into the
 // rows below; a resting tank's surface dropped by 0.3 dx, the lattice broke up and a particle
 // at the top corner crossed the side wall by 0.07 dx. With max(rho_i, rho0) a surface particle
-// may still move away (its pressure is clamped at zero) but not be pressed closer than it is. a_ii
+// may still move away (its pressure is clamped at zero) but not be pressed closer than it is.
+// Only at the surface of the fluid body, though (rho_i >= rho0 / 2; a plane surface cuts the
+// kernel in half): a splash drop treated so took a_ii from one or two neighbours, a pressure of
+// 1e9 Pa as it met another, and the 3D dam break blew up at t = 0.352 s. SPlisHSPlasH's DFSPH
+// likewise leaves particles with few neighbours out of its divergence constraint. a_ii
 // is the diagonal of the system in pressureSolve.hpp, only approximately: a wall's pressure
 // (extrapolateWallPressure) depends on p_i with a weight below one, and a_ii counts it as one (s =
 // 2 shares of p_i / rho_i^2, as if the wall mirrored p_i). Overestimating |a_ii| only shortens the
@@ -61,7 +66,8 @@ void predictAdvection(const particles::ParticleSet<Dim>& set,
             sumGrad += (share * set.mass[b]) * gradients[j];
             divergence += set.mass[b] * (vi - f.advectedVelocity[b]).dot(gradients[j]);
         }
-        f.advectedDensity[i] = std::max(rhoi, rho0) + dt / sigma * divergence;
+        const double surface = rhoi >= 0.5 * rho0 ? std::max(rhoi, rho0) : rhoi;
+        f.advectedDensity[i] = surface + dt / sigma * divergence;
         const Vec dii = (-dt2 / (rhoi * rhoi)) * sumGrad;
         const double djiScale = dt2 * set.mass[i] / (rhoi * rhoi); // d_ji = djiScale grad W_ij
         double aii = 0.0;
