@@ -16,7 +16,12 @@
 // lambda_a < surfaceThreshold (0.55): a surface particle, not shifted; lambda_a <
 // nearSurfaceThreshold (0.9): the component of dr_a along the surface normal n_a =
 // -sum_b V_b grad_a W_ab / |...| (pointing out of the fluid) is removed, so the particle slides
-// along the surface. A shift is capped at 0.1 dx. C = `coefficient`, default 1: with C Ma taken
+// along the surface. A shift is capped at 0.1 dx, and C Ma at 0.1: on a jittered periodic
+// lattice (Wendland C2, h/dx 1.3 and 2) 100 shifts made the kernel-sum spread fall at C Ma 0.05
+// and 0.1 and grow from 0.2 (the diffusion the shift is becomes unstable; at h/dx 2 the spread
+// went from 5e-4 to 2e-2). IISPH has no sound speed: its Ma is U_max dt / (2h), the step's largest
+// displacement over the kernel's reach (0.2 at the velocity-CFL step 0.4 h / U_max, so IISPH
+// shifts at the cap whenever the CFL sets its step). C = `coefficient`, default 1: with C Ma taken
 // as U_max dt / h of our step (Courant 0.25, a quarter of that), the Taylor-Green vortex at
 // Re 100 (L/dx 50, h/dx 2) lost 21 % of its kinetic energy by t = L/U; with C = 1, +0.6 %.
 //
@@ -45,6 +50,8 @@ namespace sluice::models {
 class SunParticleShifting {
 public:
     static constexpr const char* name = "sun";
+    /// The largest C Ma the shift takes (see above: from 0.2 it made a lattice less regular).
+    static constexpr double largestStableMach = 0.1;
 
     struct Settings {
         double coefficient = 1.0;
@@ -64,7 +71,8 @@ public:
     };
 
     /// Moves the fluid particles of `set` by dr (Eq. above). The neighbour lists of `search`
-    /// must be those of the current positions; Mach number U_max / c0.
+    /// must be those of the current positions; Mach number U_max / c0 (WCSPH) or
+    /// U_max dt / (2h) (IISPH).
     template <int Dim, class Kernel>
     Result shift(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
                  const Kernel& W, double dx, double mach,
@@ -73,7 +81,8 @@ public:
         using Mat = Eigen::Matrix<double, Dim, Dim>;
         const auto n = static_cast<std::ptrdiff_t>(set.size());
         scratch.assign(set.size(), Vec::Zero());
-        const double factor = -settings_.coefficient * mach * 4.0 * W.h() * W.h();
+        const double factor =
+            -std::min(settings_.coefficient * mach, largestStableMach) * 4.0 * W.h() * W.h();
         const double Wdx = W.W(dx);
         const double cap = 0.1 * dx;
         Result r;

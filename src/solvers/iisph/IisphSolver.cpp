@@ -59,11 +59,10 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     }
     implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
                                                                    data.restarted, set_.size());
-    if (sph.particleShifting.model != "none") {
-        solvers::failAtKey(sph.file, "particleShifting", "model",
-                           "particle shifting is not available in iisphSolver yet (its step is "
-                           "ten times WCSPH's, and Sun et al.'s shift, scaled by U_max dt, "
-                           "overshoots there); use model: none");
+    if (sph.particleShifting.model == "sun") {
+        shifting_.emplace(models::SunParticleShifting::Settings{
+            sph.particleShifting.coefficient, sph.particleShifting.surfaceThreshold,
+            sph.particleShifting.nearSurfaceThreshold});
     }
     const std::string wallType = sph.boundaryType.value_or("adami");
     if (wallType != "adami") {
@@ -249,6 +248,9 @@ void IisphSolver<Dim, Kernel>::integration(double dt) {
     if (implicitViscosity_) {
         solveViscosity(dt);
     }
+    if (shifting_) {
+        shiftParticles(dt);
+    }
     const solvers::StageTimer timer(stageTimes_.integration);
     if (motions_) {
         motions_->setStepVelocity(set_, time_, dt); // the exact displacement of the step
@@ -257,6 +259,14 @@ void IisphSolver<Dim, Kernel>::integration(double dt) {
     if (motions_) {
         motions_->setVelocity(set_, time_ + dt);
     }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::shiftParticles(double dt) {
+    const solvers::StageTimer timer(stageTimes_.integration);
+    // No sound speed: the shift's Mach number is the step's reach, U_max dt / (2h).
+    const double maxSpeed = solvers::fluidReport(set_, rho0_).maxSpeed;
+    shifting_->shift(set_, search_, W_, dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
 }
 
 template <int Dim, class Kernel>

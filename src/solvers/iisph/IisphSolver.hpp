@@ -8,8 +8,10 @@
 //
 // With viscosity.solution: implicit the viscous terms leave computeNonPressureAcceleration and
 // integration solves Eq. 3-22 after the pressure update and before the drift, as Rocky orders
-// it (solvers/common/ImplicitViscosity.hpp). No tensile correction (the seed says so); the time
-// step is the velocity CFL of the decisions table, courantNumber h / max|v|, with the
+// it (solvers/common/ImplicitViscosity.hpp). With particleShifting: sun the particles are
+// shifted after the velocity update and before the drift, on the step's neighbour lists and
+// densities (models/corrections/SunParticleShifting.hpp). No tensile correction (the seed says so);
+// the time step is the velocity CFL of the decisions table, courantNumber h / max|v|, with the
 // explicit-viscous limit (explicit viscosity only) and maxDeltaT. The state a restart needs is
 // the positions, the velocities and the last pressures (the warm start), all of them in
 // particles.vtp, and with implicit viscosity its warm start, viscousAcceleration.
@@ -20,6 +22,7 @@
 #include "io/SphDict.hpp"
 #include "kernels/Kernels.hpp"
 #include "models/boundary/WallMotions.hpp"
+#include "models/corrections/SunParticleShifting.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "postprocessing/FunctionObjects.hpp"
 #include "solvers/common/CaseSetup.hpp"
@@ -121,8 +124,11 @@ private:
     double time_ = 0.0;
     std::vector<io::RegionRange> regions_; ///< particleGen's regions, written with every state
     std::unique_ptr<postprocessing::FunctionObjects<Dim>> functions_; ///< system/sphDict functions
-    std::optional<models::WallMotions<Dim>> motions_; ///< moving walls with a motion law
-    std::vector<Vec> wallAcceleration_;               ///< theirs, for Adami's pressure
+    std::optional<models::WallMotions<Dim>> motions_;     ///< moving walls with a motion law
+    std::optional<models::SunParticleShifting> shifting_; ///< particleShifting: sun
+    std::vector<Vec> shiftScratch_;
+    void shiftParticles(double dt);
+    std::vector<Vec> wallAcceleration_; ///< theirs, for Adami's pressure
     std::size_t fluidCount_ = 0;
     long iterationsTotal_ = 0;
     StageTimes stageTimes_;

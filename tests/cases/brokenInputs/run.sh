@@ -336,9 +336,6 @@ broken iisphRefusesWcsphCase iisphSolver system/sphDict 1 "this case is for the 
 broken iisphArkode iisphSolver system/sphDict 10 "IISPH cannot use arkode" < <(iisphDict "integrator:
   type: arkode")
 
-broken iisphParticleShifting iisphSolver system/sphDict 10 "particle shifting is not available in iisphSolver yet" < <(iisphDict "particleShifting:
-  model: sun")
-
 broken iisphTensileCorrection iisphSolver system/sphDict 10 "IISPH has no tensile correction" < <(iisphDict "tensileCorrection:
   stabilityNegativeFactor: 0.2")
 

@@ -100,6 +100,32 @@ TEST(SunParticleShifting, MakesADisorderedLatticeMoreRegular) {
     EXPECT_LT(spread.back(), 0.5 * start);
 }
 
+// C Ma = 0.8 at h/dx 2 made the kernel-sum spread grow from 5e-4 to 2e-2 in 100 shifts before
+// C Ma was capped at 0.1; IISPH, whose Ma is its step's reach, depends on that cap.
+TEST(SunParticleShifting, ALargeMachNumberIsCappedAtTheStableShift) {
+    const kernels::WendlandC2<2> wide(2.0 * dx);
+    auto set = lattice(20, 20, 0.2);
+    particles::NeighbourSearch<2> search(wide.supportRadius(), box(20, 20));
+    search.findNeighbours(set.position, set.kind);
+    const double start = disorder(set, search, wide);
+    std::vector<Eigen::Vector2d> scratch;
+    double after50 = 0.0;
+    for (int k = 1; k <= 100; ++k) {
+        search.findNeighbours(set.position, set.kind);
+        shifting.shift(set, search, wide, dx, 0.8, scratch);
+        if (k == 50) {
+            search.findNeighbours(set.position, set.kind);
+            after50 = disorder(set, search, wide);
+        }
+    }
+    search.findNeighbours(set.position, set.kind);
+    const double end = disorder(set, search, wide);
+    std::printf("h/dx 2, C Ma 0.8: kernel-sum spread %.2e -> %.2e (50 shifts) -> %.2e (100)\n",
+                start, after50, end);
+    EXPECT_LT(end, 0.05 * start);
+    EXPECT_LT(end, 2.0 * after50); // it stays there (4.1e-4 and 4.7e-4 measured)
+}
+
 TEST(SunParticleShifting, DoesNotCarryParticlesOutThroughAFreeSurface) {
     // A jittered block, periodic along x only: its top rows are a free surface.
     auto set = lattice(20, 12, 0.1);
