@@ -5,7 +5,8 @@
 function(sluice_validation_test name timeout)
     add_executable(${name} ${ARGN})
     target_link_libraries(${name} PRIVATE sluice::solvers sluice::generation GTest::gtest_main)
-    target_compile_definitions(${name} PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    target_compile_definitions(${name} PRIVATE SLUICE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                SLUICE_RESULTS_DIR="${PROJECT_BINARY_DIR}/validation")
     sluice_set_warnings(${name})
     gtest_discover_tests(${name} PROPERTIES LABELS validation TIMEOUT ${timeout} RUN_SERIAL TRUE
                          DISCOVERY_TIMEOUT 60)
@@ -20,3 +21,4 @@ sluice_validation_test(test_validation_postprocessing 600 test_functionObjects.c
                        test_couette.cpp test_stokesPlate.cpp)
 # Taylor-Green: the longest validation test (about 3 minutes on 2 cores), an executable alone.
 sluice_validation_test(test_validation_taylorGreen 900 test_taylorGreen.cpp)
+sluice_validation_test(test_validation_cavity 600 test_cavity.cpp)
