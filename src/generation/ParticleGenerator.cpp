@@ -14,7 +14,8 @@ namespace sluice::generation {
 
 namespace {
 
-const std::vector<std::string> regionKeys{"name", "kind", "velocity", "hydrostatic", "motion"};
+const std::vector<std::string> regionKeys{
+    "name", "kind", "velocity", "hydrostatic", "motion", "velocityGradient", "velocityOrigin"};
 
 /// The one shape key of a region; unknown keys that could be a misspelt shape are errors.
 std::string shapeKey(const core::Dictionary& region, const std::string& name) {
@@ -94,6 +95,29 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
         }
         // A moving wall starts at its motion's velocity at t = 0 (its `velocity:` otherwise).
         const Eigen::Vector3d velocity = models::WallMotion::fromRegion(region, Dim).velocity(0.0);
+        // A linear velocity field v0 + G (x - x0) (Monaghan's elliptical drop), fluid only.
+        Eigen::Matrix3d gradient = Eigen::Matrix3d::Zero();
+        Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+        if (region.has("velocityGradient")) {
+            if (kind != particles::Kind::fluid) {
+                region.failWith("velocityGradient", "velocityGradient applies to fluid regions; "
+                                                    "region '" +
+                                                        name + "' is of kind " + kindName);
+            }
+            const auto rows = region.getVectorList("velocityGradient", Dim);
+            if (rows.size() != static_cast<std::size_t>(Dim)) {
+                region.failWith("velocityGradient",
+                                "expected " + std::to_string(Dim) +
+                                    " rows (row i holds d v_i / d x_j), found " +
+                                    std::to_string(rows.size()));
+            }
+            for (int r = 0; r < Dim; ++r) {
+                gradient.row(r) = rows[r].transpose();
+            }
+            origin = region.getVectorOr("velocityOrigin", Dim, Eigen::Vector3d::Zero());
+        } else if (region.has("velocityOrigin")) {
+            region.failWith("velocityOrigin", "velocityOrigin needs velocityGradient");
+        }
         const bool hydrostatic = region.getOr<bool>("hydrostatic", false);
         if (hydrostatic && kind != particles::Kind::fluid) {
             region.failWith("hydrostatic", "hydrostatic applies to fluid regions; region '" + name +
@@ -129,8 +153,9 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
                     if (!shape->contains(site) || !taken.insert(siteKey(i, j, k)).second) {
                         continue;
                     }
-                    set.add(site.template head<Dim>(), velocity.template head<Dim>(), fluid.density,
-                            0.0, mass, kind, static_cast<std::int64_t>(set.size()));
+                    const Eigen::Vector3d v = velocity + gradient * (site - origin);
+                    set.add(site.template head<Dim>(), v.template head<Dim>(), fluid.density, 0.0,
+                            mass, kind, static_cast<std::int64_t>(set.size()));
                 }
             }
         }

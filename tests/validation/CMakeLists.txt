@@ -22,3 +22,4 @@ sluice_validation_test(test_validation_postprocessing 600 test_functionObjects.c
 # Taylor-Green: the longest validation test (about 3 minutes on 2 cores), an executable alone.
 sluice_validation_test(test_validation_taylorGreen 900 test_taylorGreen.cpp)
 sluice_validation_test(test_validation_cavity 600 test_cavity.cpp)
+sluice_validation_test(test_validation_ellipticalDrop 600 test_ellipticalDrop.cpp)

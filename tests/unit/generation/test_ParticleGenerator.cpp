@@ -144,6 +144,28 @@ TEST(ParticleGenerator, RoundShapesFillTheirVolume) {
                 0.01);
 }
 
+TEST(ParticleGenerator, AVelocityGradientGivesALinearVelocityField) {
+    // Monaghan's elliptical drop: v = (-A0 x, A0 y) about the centre, plus a uniform part.
+    const auto g = generate<2>("dimensions: 2\nparticleSpacing: 0.1\nregions:\n"
+                               "  - {name: drop, circle: {centre: [1, 2], radius: 1}, velocity: "
+                               "[0.5, 0], velocityGradient: [[-100, 0], [0, 100]], "
+                               "velocityOrigin: [1, 2]}\n");
+    ASSERT_GT(g.particles.size(), 300u);
+    double largest = 0.0;
+    for (std::size_t i = 0; i < g.particles.size(); ++i) {
+        const Eigen::Vector2d r = g.particles.position[i] - Eigen::Vector2d(1, 2);
+        const Eigen::Vector2d expected(0.5 - 100 * r.x(), 100 * r.y());
+        largest = std::max(largest, (g.particles.velocity[i] - expected).norm());
+    }
+    EXPECT_LT(largest, 1e-12);
+    const auto g3 = generate<3>("dimensions: 3\nparticleSpacing: 0.1\nregions:\n"
+                                "  - {name: w, box: {min: [0, 0, 0], max: [1, 1, 1]}, "
+                                "velocityGradient: [[0, 0, 2], [0, 0, 0], [0, 0, 0]]}\n");
+    for (std::size_t i = 0; i < g3.particles.size(); ++i) {
+        EXPECT_NEAR(g3.particles.velocity[i].x(), 2 * g3.particles.position[i].z(), 1e-12);
+    }
+}
+
 TEST(ParticleGenerator, BadRegionsAreClearErrors) {
     const std::string head = "dimensions: 2\nparticleSpacing: 0.1\nregions:\n";
     EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [1, 1]}}\n"
@@ -181,6 +203,18 @@ TEST(ParticleGenerator, BadRegionsAreClearErrors) {
         std::string::npos);
     EXPECT_NE(errorOf(head + "  - {name: a, boxWalls: {min: [0, 0], max: [1, 1], open: [top]}}\n")
                   .find("xmin, xmax, ymin, ymax"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [1, 1]}, velocityGradient: "
+                             "[[1, 0]]}\n")
+                  .find("expected 2 rows (row i holds d v_i / d x_j), found 1"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, kind: wall, box: {min: [0, 0], max: [1, 1]}, "
+                             "velocityGradient: [[1, 0], [0, 1]]}\n")
+                  .find("velocityGradient applies to fluid regions"),
+              std::string::npos);
+    EXPECT_NE(errorOf(head + "  - {name: a, box: {min: [0, 0], max: [1, 1]}, velocityOrigin: "
+                             "[0, 0]}\n")
+                  .find("velocityOrigin needs velocityGradient"),
               std::string::npos);
     EXPECT_NE(errorOf("dimensions: 2\nparticleSpacing: -0.1\nregions: []\n").find("positive"),
               std::string::npos);
