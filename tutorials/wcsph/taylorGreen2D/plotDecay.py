@@ -1,0 +1,45 @@
+"""Taylor-Green vortex: the kinetic energy per unit mass (postProcessing/run/0/summary.dat) and
+the largest speed (the time directories) against the exact decay, refdata/analytic.py
+(taylor_green_kinetic_energy: KE = U^2/4 exp(-4 nu k^2 t), max|v| = U exp(-2 nu k^2 t)).
+Writes decay.png and prints the errors at the last time."""
+import os
+import re
+import sys
+
+sluice = os.environ.get("SLUICE_DIR", "../../..")
+sys.path.insert(0, os.path.join(sluice, "etc", "python"))
+sys.path.insert(0, os.path.join(sluice, "refdata"))
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import numpy as np
+import analytic
+import sluicecase
+
+nu = float(re.search(r"^kinematicViscosity:\s*([0-9.eE+-]+)",
+                     open("constant/fluidProperties").read(), re.M).group(1))
+with open("postProcessing/run/0/summary.dat") as f:
+    names = [line.split()[1:] for line in f if line.startswith("# Time")][0]
+s = np.loadtxt("postProcessing/run/0/summary.dat")
+t, ke, mass = s[:, 0], s[:, names.index("kineticEnergy")], s[:, names.index("mass")]
+ke = ke / mass
+exact, _, umax_exact = analytic.taylor_green_kinetic_energy(t, U=1.0, nu=nu, L=1.0)
+tt, umax = [], []
+for time, p in sluicecase.times("."):
+    tt.append(time)
+    umax.append(np.max(np.linalg.norm(p["velocity"], axis=1)))
+_, _, umax_at = analytic.taylor_green_kinetic_energy(np.array(tt), U=1.0, nu=nu, L=1.0)
+print(f"t = {t[-1]:g} s: kinetic energy {100 * (ke[-1] / exact[-1] - 1):+.2f} % of the exact "
+      f"decay, max|v| {100 * (umax[-1] / umax_at[-1] - 1):+.2f} %")
+fig, ax = plt.subplots(figsize=(6, 4.5))
+ax.semilogy(t, exact / exact[0], "k-", label=r"exact $e^{-4\nu k^2 t}$")
+ax.semilogy(t, ke / ke[0], "b--", label="Sluice WCSPH: kinetic energy / KE(0)")
+ax.semilogy(np.array(tt), umax_at, "k:", label=r"exact $e^{-2\nu k^2 t}$")
+ax.semilogy(np.array(tt), np.array(umax), "ro", ms=4, label="Sluice WCSPH: max|v| / U")
+ax.set_xlabel("t U / L")
+ax.grid(alpha=0.3, which="both")
+ax.legend()
+ax.set_title(f"taylorGreen2D: Re = {1 / nu:g}")
+fig.tight_layout()
+fig.savefig("decay.png", dpi=120)
+print("wrote decay.png")
