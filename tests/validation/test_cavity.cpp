@@ -3,8 +3,11 @@
 // L/dx = 40 (the tutorial: 50), to t = 8 L/U, against Ghia, Ghia & Shin (1982), Tables I and II
 // (refdata/ghia1982_cavity_*.csv): u on the vertical centreline and v on the horizontal one,
 // taken by the probes function object at Ghia's own points inside the cavity, each within 5 %
-// of U (RMS over the points). The lid is a `kind: wall` region with a velocity: it stays put
-// while its surface slides at U. The profiles go to <build>/validation/cavity.
+// of U (RMS over the points). The mean density error is recorded, not asserted: particle
+// shifting moves particles without changing their densities, and in this closed box the mean
+// density creeps up (1.1 % by t = 8 L/U; doc/validation.md, known limits). The lid is a
+// `kind: wall` region with a velocity: it stays put while its surface slides at U. The profiles go
+// to <build>/validation/cavity.
 
 #include "RefData.hpp"
 #include "ValidationCase.hpp"
@@ -90,6 +93,9 @@ TEST(LidDrivenCavity, Re100CentrelineVelocitiesMatchGhia) {
     wcsph::WcsphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>(), log);
     ASSERT_EQ(validation::run(solver, endTime, endTime, log, [](double, bool) {}), 0) << log.str();
 
+    const double densityError = solver.report().meanDensityError;
+    std::printf("cavity: mean density error at t = %g L/U: %.3f %%\n", endTime, 100 * densityError);
+    validation::recordFigure("cavity", "wcsph.L/dx=40.meanDensityError", densityError);
     const auto u = lastRow(c.dir() / "postProcessing" / "u" / "0" / "velocity.dat");
     const auto v = lastRow(c.dir() / "postProcessing" / "v" / "0" / "velocity.dat");
     ASSERT_EQ(u.size(), 1 + 3 * ys.size());
