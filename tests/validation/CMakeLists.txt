@@ -23,3 +23,4 @@ sluice_validation_test(test_validation_postprocessing 600 test_functionObjects.c
 sluice_validation_test(test_validation_taylorGreen 900 test_taylorGreen.cpp)
 sluice_validation_test(test_validation_cavity 600 test_cavity.cpp)
 sluice_validation_test(test_validation_ellipticalDrop 600 test_ellipticalDrop.cpp)
+sluice_validation_test(test_validation_damBreak3D 600 test_damBreak3D.cpp)

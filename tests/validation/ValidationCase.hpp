@@ -16,7 +16,9 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace sluice::validation {
 
@@ -93,6 +95,31 @@ public:
 private:
     fs::path dir_;
 };
+
+/// The rows of <case>/postProcessing/<name>/0/<quantity>.dat (a function object's output): the
+/// time, then the values ("nan" where there is none).
+inline std::vector<std::vector<double>> readRows(const fs::path& caseDir, const std::string& name,
+                                                 const std::string& quantity) {
+    std::ifstream in(caseDir / "postProcessing" / name / "0" / (quantity + ".dat"));
+    if (!in) {
+        throw std::runtime_error("cannot open postProcessing/" + name + "/0/" + quantity + ".dat");
+    }
+    std::vector<std::vector<double>> rows;
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') {
+            continue;
+        }
+        std::istringstream words(line);
+        std::vector<double> row;
+        std::string word;
+        while (words >> word) {
+            row.push_back(std::stod(word));
+        }
+        rows.push_back(row);
+    }
+    return rows;
+}
 
 /// Runs a solver to endTime without writing, calling observe(time, writeTime) after each step.
 template <class Observer>

@@ -27,24 +27,6 @@ using validation::exact;
 
 namespace {
 
-/// The last row of a probes output file (time, then x y z of each probe).
-std::vector<double> lastRow(const std::filesystem::path& file) {
-    std::ifstream in(file);
-    std::string line, last;
-    while (std::getline(in, line)) {
-        if (!line.empty() && line[0] != '#') {
-            last = line;
-        }
-    }
-    std::stringstream s(last);
-    std::vector<double> row;
-    double x;
-    while (s >> x) {
-        row.push_back(x);
-    }
-    return row;
-}
-
 std::string pointList(const std::vector<double>& along, bool vertical) {
     std::string s = "[";
     for (std::size_t i = 0; i < along.size(); ++i) {
@@ -96,8 +78,8 @@ TEST(LidDrivenCavity, Re100CentrelineVelocitiesMatchGhia) {
     const double densityError = solver.report().meanDensityError;
     std::printf("cavity: mean density error at t = %g L/U: %.3f %%\n", endTime, 100 * densityError);
     validation::recordFigure("cavity", "wcsph.L/dx=40.meanDensityError", densityError);
-    const auto u = lastRow(c.dir() / "postProcessing" / "u" / "0" / "velocity.dat");
-    const auto v = lastRow(c.dir() / "postProcessing" / "v" / "0" / "velocity.dat");
+    const auto u = validation::readRows(c.dir(), "u", "velocity").back();
+    const auto v = validation::readRows(c.dir(), "v", "velocity").back();
     ASSERT_EQ(u.size(), 1 + 3 * ys.size());
     ASSERT_EQ(v.size(), 1 + 3 * xs.size());
     EXPECT_NEAR(u[0], endTime, 1e-9);

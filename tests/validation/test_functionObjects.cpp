@@ -25,31 +25,11 @@
 
 using namespace sluice;
 
+using validation::readRows;
+
 namespace {
 
 constexpr double rho0 = 1000.0, g = 9.81, H = 0.4, dx = 0.01;
-
-/// The rows of postProcessing/<name>/0/<quantity>.dat: time, then the values.
-std::vector<std::vector<double>> readRows(const std::filesystem::path& caseDir,
-                                          const std::string& name, const std::string& quantity) {
-    std::ifstream in(caseDir / "postProcessing" / name / "0" / (quantity + ".dat"));
-    EXPECT_TRUE(in.good()) << name << "/" << quantity;
-    std::vector<std::vector<double>> rows;
-    std::string line;
-    while (std::getline(in, line)) {
-        if (line.empty() || line[0] == '#') {
-            continue;
-        }
-        std::istringstream words(line);
-        std::vector<double> row;
-        std::string word;
-        while (words >> word) {
-            row.push_back(std::stod(word));
-        }
-        rows.push_back(row);
-    }
-    return rows;
-}
 
 /// Mean of column `c` over the rows with 0.5 <= t <= 1.
 double settledMean(const std::vector<std::vector<double>>& rows, std::size_t c) {

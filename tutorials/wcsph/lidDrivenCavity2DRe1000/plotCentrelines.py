@@ -1,0 +1,1 @@
+../lidDrivenCavity2D/plotCentrelines.py
