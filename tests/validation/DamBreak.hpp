@@ -9,10 +9,12 @@
 //   relative error over tau in [0.5, 2.5].
 
 #include "RefData.hpp"
+#include "ValidationCase.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <cmath>
+#include <ostream>
 #include <vector>
 
 namespace sluice::validation {
@@ -97,5 +99,18 @@ private:
     double support_;
     std::vector<double> T_{0.0}, Z_{1.0}, tau_{0.0}, height_{1.0};
 };
+
+/// Runs a dam-break solver to t = 0.2 s, sampling every 5 ms, and measures it; the solver's
+/// exit status is in `status` (0 when it ran through).
+template <class Solver>
+DamBreakErrors runDamBreak(Solver& solver, std::ostream& log, int& status) {
+    DamBreakHistory history(solver.kernel().supportRadius());
+    status = run(solver, 0.2, 0.005, log, [&](double t, bool sample) {
+        if (sample) {
+            history.sample(solver.particles(), t);
+        }
+    });
+    return history.errors();
+}
 
 } // namespace sluice::validation

@@ -28,14 +28,9 @@ void followsMartinMoyceWithShifting(const std::string& solverName) {
     c.generate<2>();
     std::stringstream log;
     Solver solver(c.load<2>(solverName), log);
-    validation::DamBreakHistory history(solver.kernel().supportRadius());
-    const int rc = validation::run(solver, 0.2, 0.005, log, [&](double t, bool sample) {
-        if (sample) {
-            history.sample(solver.particles(), t);
-        }
-    });
+    int rc = 0;
+    const auto e = validation::runDamBreak(solver, log, rc);
     ASSERT_EQ(rc, 0) << log.str();
-    const auto e = history.errors();
     std::printf("%s damBreak2D with particle shifting: surge front RMS error %.2f %% unshifted, "
                 "%.2f %% with T shifted by %.2f; column height max error %.2f %%\n",
                 solverName.c_str(), 100.0 * e.frontUnshifted, 100.0 * e.front, e.shift,

@@ -20,14 +20,9 @@ TEST(WcsphDamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
     c.generate<2>();
     std::stringstream log;
     wcsph::WcsphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>(), log);
-    validation::DamBreakHistory history(solver.kernel().supportRadius());
-    const int rc = validation::run(solver, 0.2, 0.005, log, [&](double t, bool sample) {
-        if (sample) {
-            history.sample(solver.particles(), t);
-        }
-    });
+    int rc = 0;
+    const auto e = validation::runDamBreak(solver, log, rc);
     ASSERT_EQ(rc, 0) << log.str();
-    const auto e = history.errors();
     std::printf("damBreak2D: surge front RMS error over T in [1, 3]: %.2f %% unshifted, %.2f %% "
                 "with T shifted by %.2f; column height max error over tau in [0.5, 2.5]: %.2f %%; "
                 "soundSpeed %.4g m/s\n",
