@@ -133,6 +133,15 @@ regions:
     box: {min: [0.02, 0.02], max: [0.05, 0.05]}
 YAML
 
+broken velocityGradientOneRow particleGen system/particleDict 6 "expected 2 rows (row i holds d v_i / d x_j), found 1" <<'YAML'
+dimensions: 2
+particleSpacing: 0.01
+regions:
+  - name: drop
+    circle: {centre: [0.1, 0.1], radius: 0.05}
+    velocityGradient: [[-100, 0]]
+YAML
+
 broken boxMinAboveMax particleGen system/particleDict 4 "min below max" <<'YAML'
 dimensions: 2
 particleSpacing: 0.01
