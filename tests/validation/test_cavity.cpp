@@ -77,36 +77,42 @@ TEST(LidDrivenCavity, Re100CentrelineVelocitiesMatchGhia) {
 
     const double densityError = solver.report().meanDensityError;
     std::printf("cavity: mean density error at t = %g L/U: %.3f %%\n", endTime, 100 * densityError);
-    validation::recordFigure("cavity", "wcsph.L/dx=40.meanDensityError", densityError);
+    validation::recordFigure("cavity", "wcsph.L/dx=" + std::to_string(n) + ".meanDensityError",
+                             densityError);
     const auto u = validation::readRows(c.dir(), "u", "velocity").back();
     const auto v = validation::readRows(c.dir(), "v", "velocity").back();
     ASSERT_EQ(u.size(), 1 + 3 * ys.size());
     ASSERT_EQ(v.size(), 1 + 3 * xs.size());
     EXPECT_NEAR(u[0], endTime, 1e-9);
-    double su = 0, sv = 0, mu = 0, mv = 0;
-    std::vector<std::vector<double>> uTable, vTable;
-    for (std::size_t i = 0; i < ys.size(); ++i) {
-        const double e = u[1 + 3 * i] - uGhia[i];
-        su += e * e;
-        mu = std::max(mu, std::abs(e));
-        uTable.push_back({ys[i], u[1 + 3 * i], uGhia[i]});
-    }
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-        const double e = v[2 + 3 * i] - vGhia[i];
-        sv += e * e;
-        mv = std::max(mv, std::abs(e));
-        vTable.push_back({xs[i], v[2 + 3 * i], vGhia[i]});
-    }
-    const double rmsU = std::sqrt(su / ys.size()), rmsV = std::sqrt(sv / xs.size());
+    // One centreline against Ghia: the probes' component `k` at the points `at`.
+    struct Profile {
+        double rms = 0, largest = 0;
+        std::vector<std::vector<double>> table;
+    };
+    const auto compare = [](const std::vector<double>& row, int k, const std::vector<double>& at,
+                            const std::vector<double>& ghia) {
+        Profile p;
+        for (std::size_t i = 0; i < at.size(); ++i) {
+            const double value = row[1 + 3 * i + k], e = value - ghia[i];
+            p.rms += e * e;
+            p.largest = std::max(p.largest, std::abs(e));
+            p.table.push_back({at[i], value, ghia[i]});
+        }
+        p.rms = std::sqrt(p.rms / at.size());
+        return p;
+    };
+    const Profile pu = compare(u, 0, ys, uGhia), pv = compare(v, 1, xs, vGhia);
     std::printf("cavity Re 100, L/dx %d, t = %g L/U: u on x = 0.5 RMS %.2f %% of U (max %.2f %%), "
                 "v on y = 0.5 RMS %.2f %% (max %.2f %%), %zu and %zu of Ghia's points\n",
-                n, endTime, 100 * rmsU, 100 * mu, 100 * rmsV, 100 * mv, ys.size(), xs.size());
-    validation::recordTable("cavity", "u_Re100", {"y", "u", "uGhia"}, uTable);
-    validation::recordTable("cavity", "v_Re100", {"x", "v", "vGhia"}, vTable);
-    validation::recordFigure("cavity", "wcsph.L/dx=40.uRms", rmsU);
-    validation::recordFigure("cavity", "wcsph.L/dx=40.vRms", rmsV);
-    validation::recordFigure("cavity", "wcsph.L/dx=40.uMax", mu);
-    validation::recordFigure("cavity", "wcsph.L/dx=40.vMax", mv);
-    EXPECT_LT(rmsU, 0.05);
-    EXPECT_LT(rmsV, 0.05);
+                n, endTime, 100 * pu.rms, 100 * pu.largest, 100 * pv.rms, 100 * pv.largest,
+                ys.size(), xs.size());
+    const std::string name = "wcsph.L/dx=" + std::to_string(n);
+    validation::recordTable("cavity", "u_Re100", {"y", "u", "uGhia"}, pu.table);
+    validation::recordTable("cavity", "v_Re100", {"x", "v", "vGhia"}, pv.table);
+    validation::recordFigure("cavity", name + ".uRms", pu.rms);
+    validation::recordFigure("cavity", name + ".vRms", pv.rms);
+    validation::recordFigure("cavity", name + ".uMax", pu.largest);
+    validation::recordFigure("cavity", name + ".vMax", pv.largest);
+    EXPECT_LT(pu.rms, 0.05);
+    EXPECT_LT(pv.rms, 0.05);
 }
