@@ -111,13 +111,17 @@ SphDict readSphDict(const std::filesystem::path& file) {
         implicit.getOr<int>("maxIterations", v.implicitMaxIterations, core::positive<int>());
 
     const auto ps = dict.subDictOrEmpty("pressureSolver");
-    ps.warnUnknownKeys({"relaxation", "maxDensityError", "minIterations", "maxIterations"});
+    ps.warnUnknownKeys({"relaxation", "maxDensityError", "minIterations", "maxIterations",
+                        "freeSurface", "relativeTolerance"});
     auto& p = s.pressureSolver;
     p.relaxation = ps.getOr<double>("relaxation", p.relaxation, core::inHalfOpenRange(0.0, 1.0));
     p.maxDensityError =
         ps.getOr<double>("maxDensityError", p.maxDensityError, core::positive<double>());
     p.minIterations = ps.getOr<int>("minIterations", p.minIterations, core::nonNegative<int>());
     p.maxIterations = ps.getOr<int>("maxIterations", p.maxIterations, core::positive<int>());
+    p.freeSurface = ps.getOr<bool>("freeSurface", p.freeSurface);
+    p.relativeTolerance =
+        ps.getOr<double>("relativeTolerance", p.relativeTolerance, core::inOpenRange(0.0, 1.0));
     if (p.minIterations > p.maxIterations) {
         ps.failWith("minIterations", "minIterations (" + std::to_string(p.minIterations) +
                                          ") must not exceed maxIterations (" +

@@ -57,6 +57,8 @@ struct SphDict {
         double maxDensityError = 0.001;
         int minIterations = 2;
         int maxIterations = 100;
+        bool freeSurface = true;         ///< false: a fully periodic domain (iisph/projectPressure)
+        double relativeTolerance = 1e-4; ///< freeSurface false: GMRES's residual over the source
     } pressureSolver;
 
     struct ParticleShifting {

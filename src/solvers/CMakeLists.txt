@@ -1,5 +1,6 @@
 add_library(sluice_solvers
     common/CaseSetup.cpp
+    common/Gmres.cpp
     common/ImplicitViscosity.cpp
     common/RunLoop.cpp
     common/runSolver.cpp

@@ -5,6 +5,7 @@
 #include "ImplicitViscosity.hpp"
 
 #include "core/Parallel.hpp"
+#include "solvers/common/SundialsSupport.hpp"
 
 #include <nvector/nvector_openmp.h>
 #include <sundials/sundials_context.h>
@@ -16,30 +17,17 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 namespace sluice::solvers {
+
+using sundials::check;
+using sundials::orderedDotProduct;
 
 namespace {
 
 template <class Vec>
 double* data(std::vector<Vec>& v) {
     return v.data()->data();
-}
-
-/// N_VDotProd in a fixed order (core/Parallel.hpp), in place of the OpenMP vector's reduction:
-/// the Krylov solvers' dot products decide their iteration counts, which a restart must repeat.
-double orderedDotProduct(N_Vector x, N_Vector y) {
-    const double* xd = N_VGetArrayPointer(x);
-    const double* yd = N_VGetArrayPointer(y);
-    return core::orderedSum(N_VGetLength(x), [&](std::ptrdiff_t i) { return xd[i] * yd[i]; });
-}
-
-void check(int status, const char* what) {
-    if (status < 0) {
-        throw std::runtime_error(std::string("SUNDIALS: ") + what + " failed (" +
-                                 std::to_string(status) + ")");
-    }
 }
 
 } // namespace

@@ -11,6 +11,7 @@
 #include "solvers/iisph/nonPressureAcceleration.hpp"
 #include "solvers/iisph/predictAdvection.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -70,7 +71,7 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
                                "unknown boundary type '" + wallType +
                                    "' for iisph; valid boundary types: adami");
     }
-    if (sph.kernel.smoothingLengthRatio > 1.6) {
+    if (sph.kernel.smoothingLengthRatio > 1.6 && sph.pressureSolver.freeSurface) {
         log << "Warning: " << sph.file << ": kernel.smoothingLengthRatio "
             << core::formatNumber(sph.kernel.smoothingLengthRatio)
             << " is above 1.6: with relaxation 0.5 the pressure solve diverged at 1.7 and 2.0 "
@@ -78,6 +79,25 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     }
     pressureSettings_ = {sph.pressureSolver.relaxation, sph.pressureSolver.maxDensityError,
                          sph.pressureSolver.minIterations, sph.pressureSolver.maxIterations};
+    if (!sph.pressureSolver.freeSurface) {
+        const bool periodic =
+            domain_ && std::all_of(domain_->periodic.begin(), domain_->periodic.end(),
+                                   [](bool p) { return p; });
+        const bool walls = std::any_of(set_.kind.begin(), set_.kind.end(), [](auto k) {
+            return static_cast<particles::Kind>(k) != particles::Kind::fluid;
+        });
+        if (!periodic || walls) {
+            solvers::failAtKey(sph.file, "pressureSolver", "freeSurface",
+                               std::string("freeSurface: false needs a domain periodic in every "
+                                           "direction and no wall particles (found ") +
+                                   (periodic ? "wall particles"
+                                             : "a domain not periodic in "
+                                               "every direction") +
+                                   "); remove the key for a case with a free surface or walls");
+        }
+        projection_.emplace(sph.pressureSolver.relativeTolerance, sph.pressureSolver.maxIterations,
+                            h_);
+    }
     viscousStiffness_ = viscosityModel_ == "cleary"
                             ? models::ClearyViscosity::stiffness(clearyFactor_, Dim)
                             : models::MorrisViscosity::stiffness(clearyFactor_, Dim);
@@ -107,10 +127,16 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
         << " kg, lattice kernel sum dx^d sum W = " << core::formatNumber(sigma_) << "\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
         << " m, support radius " << core::formatNumber(W_.supportRadius()) << " m\n"
-        << "  pressure solve: relaxation " << core::formatNumber(pressureSettings_.relaxation)
-        << ", maxDensityError " << core::formatNumber(pressureSettings_.maxDensityError)
-        << ", iterations " << pressureSettings_.minIterations << " to "
-        << pressureSettings_.maxIterations << "\n"
+        << (projection_
+                ? "  pressure solve: no free surface, GMRES on a compact Laplacian to a relative "
+                  "residual of " +
+                      core::formatNumber(sph.pressureSolver.relativeTolerance) + ", at most " +
+                      std::to_string(pressureSettings_.maxIterations) + " iterations\n"
+                : "  pressure solve: relaxation " +
+                      core::formatNumber(pressureSettings_.relaxation) + ", maxDensityError " +
+                      core::formatNumber(pressureSettings_.maxDensityError) + ", iterations " +
+                      std::to_string(pressureSettings_.minIterations) + " to " +
+                      std::to_string(pressureSettings_.maxIterations) + "\n")
         << "  viscosity " << viscosityModel_ << " (nu = " << core::formatNumber(nu_) << " m^2/s, "
         << sph.viscosity.solution << "), time step " << core::formatNumber(courant_)
         << " h / max|v|, at most " << core::formatNumber(maxDeltaT_) << " s\n";
@@ -221,12 +247,17 @@ void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::predictAdvection(double dt) {
     const solvers::StageTimer timer(stageTimes_.advection);
-    iisph::predictAdvection(set_, search_, pairKernels_, dt, sigma_, rho0_, fields_);
+    iisph::predictAdvection(set_, search_, pairKernels_, dt, sigma_, rho0_, !projection_, fields_);
 }
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
     const solvers::StageTimer timer(stageTimes_.pressure);
+    if (projection_) {
+        lastSolve_ = projection_->solve(set_, search_, pairKernels_, dt, sigma_, rho0_, fields_);
+        iterationsTotal_ += lastSolve_.iterations;
+        return;
+    }
     lastSolve_ = iisph::pressureSolve(set_, search_, pairKernels_, walls_, dt, sigma_, rho0_,
                                       fluidCount_, pressureSettings_, fields_);
     if (lastSolve_.relaxation < pressureSettings_.relaxation) {

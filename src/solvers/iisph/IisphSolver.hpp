@@ -10,7 +10,9 @@
 // integration solves Eq. 3-22 after the pressure update and before the drift, as Rocky orders
 // it (solvers/common/ImplicitViscosity.hpp). With particleShifting: sun the particles are
 // shifted after the velocity update and before the drift, on the step's neighbour lists and
-// densities (models/corrections/SunParticleShifting.hpp). No tensile correction (the seed says so);
+// densities (models/corrections/SunParticleShifting.hpp). With pressureSolver.freeSurface: false
+// (a fully periodic domain) pressureSolve projects instead (projectPressure.hpp: GMRES on a
+// compact Laplacian, pressures of zero mean). No tensile correction (the seed says so);
 // the time step is the velocity CFL of the decisions table, courantNumber h / max|v|, with the
 // explicit-viscous limit (explicit viscosity only) and maxDeltaT. The state a restart needs is
 // the positions, the velocities and the last pressures (the warm start), all of them in
@@ -33,6 +35,7 @@
 #include "solvers/iisph/PairKernels.hpp"
 #include "solvers/iisph/extrapolateWallPressure.hpp"
 #include "solvers/iisph/pressureSolve.hpp"
+#include "solvers/iisph/projectPressure.hpp"
 
 #include <iosfwd>
 #include <memory>
@@ -106,6 +109,7 @@ private:
     solvers::AllowedBox<Dim> allowed_;
     PressureSolveSettings pressureSettings_;
     PressureSolveResult lastSolve_;
+    std::optional<PressureProjection<Dim>> projection_; ///< pressureSolver.freeSurface: false
     std::string viscosityModel_;
     Vec gravity_;
     double rho0_;

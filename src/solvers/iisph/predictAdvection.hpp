@@ -24,7 +24,8 @@
 // is the diagonal of the system in pressureSolve.hpp, only approximately: a wall's pressure
 // (extrapolateWallPressure) depends on p_i with a weight below one, and a_ii counts it as one (s =
 // 2 shares of p_i / rho_i^2, as if the wall mirrored p_i). Overestimating |a_ii| only shortens the
-// Jacobi steps; the solution is unchanged.
+// Jacobi steps; the solution is unchanged. Without a free surface (pressureSolver.freeSurface:
+// false, projectPressure.hpp) rho^s_i = rho0: the source is the divergence of v* alone.
 
 #include "solvers/iisph/IisphFields.hpp"
 #include "solvers/iisph/PairKernels.hpp"
@@ -39,7 +40,7 @@ inline constexpr double wallShares = 2.0;
 template <int Dim>
 void predictAdvection(const particles::ParticleSet<Dim>& set,
                       const particles::NeighbourSearch<Dim>& search, const PairKernels<Dim>& k,
-                      double dt, double sigma, double rho0, IisphFields<Dim>& f) {
+                      double dt, double sigma, double rho0, bool freeSurface, IisphFields<Dim>& f) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
     const double dt2 = dt * dt;
@@ -66,8 +67,9 @@ void predictAdvection(const particles::ParticleSet<Dim>& set,
             sumGrad += (share * set.mass[b]) * gradients[j];
             divergence += set.mass[b] * (vi - f.advectedVelocity[b]).dot(gradients[j]);
         }
-        const double surface = rhoi >= 0.5 * rho0 ? std::max(rhoi, rho0) : rhoi;
-        f.advectedDensity[i] = surface + dt / sigma * divergence;
+        const double start =
+            !freeSurface ? rho0 : (rhoi >= 0.5 * rho0 ? std::max(rhoi, rho0) : rhoi);
+        f.advectedDensity[i] = start + dt / sigma * divergence;
         const Vec dii = (-dt2 / (rhoi * rhoi)) * sumGrad;
         const double djiScale = dt2 * set.mass[i] / (rhoi * rhoi); // d_ji = djiScale grad W_ij
         double aii = 0.0;

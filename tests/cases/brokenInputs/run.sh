@@ -354,6 +354,12 @@ broken iisphUnknownBoundary iisphSolver system/sphDict 10 "unknown boundary type
 broken iisphRelaxationOutOfRange iisphSolver system/sphDict 10 "expected a number in (0, 1], found '1.5'" < <(iisphDict "pressureSolver:
   relaxation: 1.5")
 
+broken iisphClosedWithWalls iisphSolver system/sphDict 10 "freeSurface: false needs a domain periodic in every direction and no wall particles" < <(iisphDict "pressureSolver:
+  freeSurface: false")
+
+broken iisphRelativeToleranceOutOfRange iisphSolver system/sphDict 10 "expected a number in (0, 1), found '2'" < <(iisphDict "pressureSolver:
+  relativeTolerance: 2")
+
 broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'" < <(solverDict "equationOfState:
   pressureDegree: 0")
 
