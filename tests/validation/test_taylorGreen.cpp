@@ -7,8 +7,10 @@
 //     5 % at the finest, and the error falls with resolution;
 //   - IISPH with the projection of a periodic box (pressureSolver.freeSurface: false,
 //     iisph/projectPressure.hpp), Wendland C2 at h/dx = 1.5: within 5 % at every resolution.
-//     Its error does not fall with resolution (-2.03, +0.97, +2.96 % when written): it changes
-//     sign, which issue 7 still has open; the observed orders are recorded all the same.
+//     Its error does not fall with resolution (-3.56, -0.55, +1.26 % when written): it changes
+//     sign between L/dx 50 and 100 (the scheme's dissipation, falling with resolution, against a
+//     viscous term about 0.4 % too weak at h/dx 1.5 whatever the resolution), which issue 7
+//     still has open; the observed orders are recorded all the same.
 // The particles start on the exact velocity and pressure fields. Without shifting the WCSPH
 // vortex loses 90 % of its energy at L/dx = 25 (the lattice breaks up where the flow stretches
 // it). The curves and figures go to <build>/validation/taylorGreen for doc/validation.md.
@@ -50,24 +52,28 @@ struct Errors {
 const std::string fluidProperties = "density: 1\nkinematicViscosity: " + exact(nu) +
                                     "\nsoundSpeed: " + exact(c0) + "\ngravity: [0, 0]\n";
 const std::string periodicBox = "dimensions: 2\ndomain: {min: [0, 0], max: [1, 1], periodic: [x, "
-                                "y]}\nviscosity: {model: morris}\n";
+                                "y]}\n";
 
 /// WCSPH: Wendland C2 at h/dx 2, Molteni-Colagrossi density diffusion, shifting at C = 1.
-const std::string wcsphDict = "solver: wcsph\n" + periodicBox +
-                              "kernel: {type: wendlandC2, smoothingLengthRatio: 2}\n"
-                              "densityDiffusion: {model: molteniColagrossi}\nparticleShifting: "
-                              "{model: sun}\ntime: {endTime: " +
-                              exact(endTime) + ", writeInterval: 1}\n";
+const std::string wcsphDict =
+    "solver: wcsph\n" + periodicBox +
+    "kernel: {type: wendlandC2, smoothingLengthRatio: 2}\nviscosity: {model: morris}\n"
+    "densityDiffusion: {model: molteniColagrossi}\nparticleShifting: "
+    "{model: sun}\ntime: {endTime: " +
+    exact(endTime) + ", writeInterval: 1}\n";
 
 /// IISPH: the projection of a periodic box (freeSurface: false), Wendland C2 at h/dx 1.5, a step
 /// of h / (15 max|v|) (a particle moves h / 15 in it), and the shift at its largest stable C Ma,
 /// 0.1, in every step (C = 3: IISPH's Ma is max|v| dt / (2h) = 1/30). Measured at L/dx 100:
 /// with C = 1.5 the vortex blew up at t = 0.125 L/U; with steps of 0.002 s (0.13 h / U) at
-/// t = 0.136 L/U, a particle's density error grown to 22 % first. At h/dx 2 the errors were
-/// -1.54, -2.69 and +0.60 % at three times the run time.
+/// t = 0.136 L/U, a particle's density error grown to 22 % first. Morris's eta^2 is 1e-4 dx^2
+/// here, not 0.01 dx^2: that one weakens the nearest neighbours' viscous coupling by 1 %, and the
+/// energy at L/dx 100 was +2.96 % off with it (+1.26 % now; -2.03 / +0.97 % at 25 / 50 then).
+/// At h/dx 2 the errors were -1.54, -2.69 and +0.60 % at three times the run time.
 const std::string iisphDict =
     "solver: iisph\n" + periodicBox +
-    "kernel: {type: wendlandC2, smoothingLengthRatio: 1.5}\npressureSolver: {freeSurface: "
+    "kernel: {type: wendlandC2, smoothingLengthRatio: 1.5}\nviscosity: {model: morris, "
+    "minimumDistanceFactor: 0.0001}\npressureSolver: {freeSurface: "
     "false}\nparticleShifting: {model: sun, coefficient: 3}\ntime: {endTime: " +
     exact(endTime) + ", writeInterval: 1, courantNumber: 0.0667, maxDeltaT: 0.01}\n";
 
