@@ -16,6 +16,7 @@ import numpy as np
 import analytic
 import sluicecase
 
+solver = re.search(r"^solver:\s*(\w+)", open("system/sphDict").read(), re.M).group(1).upper()
 nu = float(re.search(r"^kinematicViscosity:\s*([0-9.eE+-]+)",
                      open("constant/fluidProperties").read(), re.M).group(1))
 with open("postProcessing/run/0/summary.dat") as f:
@@ -33,13 +34,13 @@ print(f"t = {t[-1]:g} s: kinetic energy {100 * (ke[-1] / exact[-1] - 1):+.2f} % 
       f"decay, max|v| {100 * (umax[-1] / umax_at[-1] - 1):+.2f} %")
 fig, ax = plt.subplots(figsize=(6, 4.5))
 ax.semilogy(t, exact / exact[0], "k-", label=r"exact $e^{-4\nu k^2 t}$")
-ax.semilogy(t, ke / ke[0], "b--", label="Sluice WCSPH: kinetic energy / KE(0)")
+ax.semilogy(t, ke / ke[0], "b--", label=f"Sluice {solver}: kinetic energy / KE(0)")
 ax.semilogy(np.array(tt), umax_at, "k:", label=r"exact $e^{-2\nu k^2 t}$")
-ax.semilogy(np.array(tt), np.array(umax), "ro", ms=4, label="Sluice WCSPH: max|v| / U")
+ax.semilogy(np.array(tt), np.array(umax), "ro", ms=4, label=f"Sluice {solver}: max|v| / U")
 ax.set_xlabel("t U / L")
 ax.grid(alpha=0.3, which="both")
 ax.legend()
-ax.set_title(f"taylorGreen2D: Re = {1 / nu:g}")
+ax.set_title(f"taylorGreen2D ({solver}): Re = {1 / nu:g}")
 fig.tight_layout()
 fig.savefig("decay.png", dpi=120)
 print("wrote decay.png")
