@@ -97,6 +97,16 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
         }
         projection_.emplace(sph.pressureSolver.relativeTolerance, sph.pressureSolver.maxIterations,
                             h_);
+        // The shift's C Ma when the velocity CFL sets the step (Ma = courantNumber / 2).
+        const double shift = shifting_ ? sph.particleShifting.coefficient * courant_ / 2.0 : 0.0;
+        if (shift < models::SunParticleShifting::largestStableMach) {
+            log << "Warning: " << sph.file
+                << ": pressureSolver.freeSurface: false has needed particle shifting at its cap "
+                   "(coefficient x courantNumber / 2 = 0.1, here "
+                << core::formatNumber(shift)
+                << "): with half of it the Taylor-Green vortex blew up at t = 0.13 L/U "
+                   "(tutorials/iisph/taylorGreen2D has the settings)\n";
+        }
     }
     viscousStiffness_ = viscosityModel_ == "cleary"
                             ? models::ClearyViscosity::stiffness(clearyFactor_, Dim)

@@ -24,11 +24,19 @@
 // summation density in the source (rho^s = rho_i) on this compact Laplacian the disorder of the
 // particles became pressure noise: the kinetic energy was 38 % short at t = 2 L/U.
 //
+// What it needs: the projection alone does not keep the particles in order (nothing in it pushes
+// apart two particles that draw close), particle shifting does. In the Taylor-Green vortex at
+// L/dx 100 (h/dx 1.5) the shift at its cap C Ma = 0.1 in every step, with steps of h / (15
+// max|v|), kept the largest density error below 12 %; with half that shift, or steps of 0.13
+// h / U, the vortex blew up at t = 0.13 L/U. The solver warns when the shift is below the cap.
+//
 // Example specification (system/sphDict):
 //   pressureSolver:
 //     freeSurface: false       # the domain is periodic in every direction, and has no walls
 //     relativeTolerance: 1e-4
 //     maxIterations: 100
+//   particleShifting: {model: sun, coefficient: 3}
+//   time: {courantNumber: 0.0667}
 
 #include "core/Parallel.hpp"
 #include "solvers/common/Gmres.hpp"
