@@ -70,6 +70,9 @@ void predictAdvection(const particles::ParticleSet<Dim>& set,
         const double start =
             !freeSurface ? rho0 : (rhoi >= 0.5 * rho0 ? std::max(rhoi, rho0) : rhoi);
         f.advectedDensity[i] = start + dt / sigma * divergence;
+        if (!freeSurface) {
+            continue; // the projection (projectPressure.hpp) has its own diagonal
+        }
         const Vec dii = (-dt2 / (rhoi * rhoi)) * sumGrad;
         const double djiScale = dt2 * set.mass[i] / (rhoi * rhoi); // d_ji = djiScale grad W_ij
         double aii = 0.0;
