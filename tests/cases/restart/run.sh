@@ -5,15 +5,20 @@
 # density is carried state, with wcsphSolver; for ARKODE, fixed and adaptive (whose carried
 # state is the step its error control proposes next); for implicit viscosity (its warm start);
 # and for iisphSolver, whose carried state is the last pressure (the warm start of the next
-# pressure solve), with implicit viscosity too.
+# pressure solve), with implicit viscosity too, and in the periodic Taylor-Green box, where that
+# pressure is the warm start of the projection's GMRES (pressureSolver.freeSurface: false).
 set -euo pipefail
 src="${SLUICE_DIR:?}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
 prepare() { # prepare DIR ENDTIME EXTRA-YAML (the word IMPLICIT: viscosity.solution implicit)
-    cp -r "$src/tutorials/$solver/damBreak2D" "$1"
+    # The tutorial is $tutorial (damBreak2D unless set), its fields set by $setFields if given.
+    cp -r "$src/tutorials/$solver/${tutorial:-damBreak2D}" "$1"
     (cd "$1" && ./Allclean >/dev/null && particleGen >/dev/null)
+    if [ -n "${setFields:-}" ]; then
+        (cd "$1" && /usr/bin/python3 "$src/$setFields" >/dev/null)
+    fi
     sed -i "s/^  endTime: .*/  endTime: $2/; s/^  writeInterval: .*/  writeInterval: 0.004/" "$1/system/sphDict"
     if [ "$3" = IMPLICIT ]; then
         sed -i "s/^  solution: explicit/  solution: implicit/" "$1/system/sphDict"
@@ -56,4 +61,6 @@ check wcsph arkodeAdaptive "integrator: {type: arkode, arkode: {method: ARKODE_B
 check wcsph implicitViscosity IMPLICIT
 check iisph iisph ""
 check iisph iisphImplicitViscosity IMPLICIT
-echo "7 passed, 0 failed"
+tutorial=taylorGreen2D setFields=tutorials/wcsph/taylorGreen2D/setTaylorGreen.py \
+    check iisph iisphPeriodicProjection ""
+echo "8 passed, 0 failed"
