@@ -93,12 +93,17 @@ SphDict readSphDict(const std::filesystem::path& file) {
         "stabilityNegativeFactor", tc.stabilityNegativeFactor, core::nonNegative<double>());
 
     const auto visc = dict.subDictOrEmpty("viscosity");
-    visc.warnUnknownKeys(
-        {"model", "minimumDistanceFactor", "clearyFactor", "solution", "implicit"});
+    visc.warnUnknownKeys({"model", "minimumDistanceFactor", "clearyFactor", "solution", "implicit",
+                          "latticeCorrection"});
     auto& v = s.viscosity;
     v.model = visc.getChoiceOr("model", {"morris", "cleary", "none"}, v.model);
     v.minimumDistanceFactor = visc.getOr<double>("minimumDistanceFactor", v.minimumDistanceFactor,
                                                  core::inOpenRange(0.0, 1.0));
+    v.latticeCorrection = visc.getOr<bool>("latticeCorrection", v.latticeCorrection);
+    if (v.latticeCorrection && v.model != "morris") {
+        visc.failWith("latticeCorrection",
+                      "latticeCorrection is for model: morris (found model: " + v.model + ")");
+    }
     if (visc.has("clearyFactor")) {
         v.clearyFactor = visc.get<double>("clearyFactor", core::positive<double>());
     }

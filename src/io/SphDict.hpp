@@ -46,6 +46,7 @@ struct SphDict {
     struct Viscosity {
         std::string model = "morris";        ///< morris | cleary | none
         double minimumDistanceFactor = 0.01; ///< eta^2 = factor dx^2 (Eq. 3-21)
+        bool latticeCorrection = false;      ///< morris: mu / the lattice's second moment
         std::optional<double> clearyFactor;  ///< xi (Eq. 3-20); default defaultClearyFactor(d)
         std::string solution = "explicit";   ///< explicit | implicit
         double implicitTolerance = 1.0e-6;

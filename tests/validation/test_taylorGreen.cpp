@@ -6,11 +6,10 @@
 //   - WCSPH at c0 = 10 U, Wendland C2 at h/dx = 2, Molteni-Colagrossi density diffusion: within
 //     5 % at the finest, and the error falls with resolution;
 //   - IISPH with the projection of a periodic box (pressureSolver.freeSurface: false,
-//     iisph/projectPressure.hpp), Wendland C2 at h/dx = 1.5: within 5 % at every resolution.
-//     Its error does not fall with resolution (-3.56, -0.55, +1.26 % when written): it changes
-//     sign between L/dx 50 and 100 (the scheme's dissipation, falling with resolution, against a
-//     viscous term about 0.4 % too weak at h/dx 1.5 whatever the resolution), which issue 7
-//     still has open; the observed orders are recorded all the same.
+//     iisph/projectPressure.hpp), Wendland C2 at h/dx = 1.5, Morris's lattice correction
+//     (models/viscosity/MorrisViscosity.hpp): the same criteria. Without the correction the
+//     viscous term is 0.27 % too weak at any resolution and the error changed sign instead of
+//     falling (-3.56, -0.55, +1.26 %).
 // The particles start on the exact velocity and pressure fields. Without shifting the WCSPH
 // vortex loses 90 % of its energy at L/dx = 25 (the lattice breaks up where the flow stretches
 // it). The curves and figures go to <build>/validation/taylorGreen for doc/validation.md.
@@ -73,7 +72,7 @@ const std::string wcsphDict =
 const std::string iisphDict =
     "solver: iisph\n" + periodicBox +
     "kernel: {type: wendlandC2, smoothingLengthRatio: 1.5}\nviscosity: {model: morris, "
-    "minimumDistanceFactor: 0.0001}\npressureSolver: {freeSurface: "
+    "minimumDistanceFactor: 0.0001, latticeCorrection: true}\npressureSolver: {freeSurface: "
     "false}\nparticleShifting: {model: sun, coefficient: 3}\ntime: {endTime: " +
     exact(endTime) + ", writeInterval: 1, courantNumber: 0.0667, maxDeltaT: 0.01}\n";
 
@@ -171,9 +170,10 @@ TEST(TaylorGreen, WcsphWithShiftingDecaysAsTheExactSolutionAndConverges) {
     EXPECT_LT(errors.back(), 0.05);
 }
 
-TEST(TaylorGreen, IisphWithShiftingIsWithinFivePercentOfTheExactDecayAtEveryResolution) {
-    for (const double error :
-         energyErrors<iisph::IisphSolver<2, kernels::WendlandC2<2>>>("iisph")) {
-        EXPECT_LT(error, 0.05);
+TEST(TaylorGreen, IisphWithShiftingDecaysAsTheExactSolutionAndConverges) {
+    const auto errors = energyErrors<iisph::IisphSolver<2, kernels::WendlandC2<2>>>("iisph");
+    for (std::size_t i = 1; i < errors.size(); ++i) {
+        EXPECT_LT(errors[i], errors[i - 1]);
     }
+    EXPECT_LT(errors.back(), 0.05);
 }

@@ -9,21 +9,51 @@
 // their no-slip velocity (the wall treatment's viscousVelocity). The lattice sum reproduces
 // nu lap v to about 4 % at h/dx = 1.3 (formulation §2.9).
 //
+// With latticeCorrection: true the solvers divide mu by latticeMoment, the operator's second
+// moment on the square lattice of the case, -sum_b dx^d x_b^2 F(r_b) r_b^2 / (r_b^2 + eta^2)
+// (1 for the exact Laplacian; grad W = F(r) r), as IISPH divides the density by the lattice
+// kernel sum. Wendland C2: 0.9918 at h/dx 1.5 with eta^2 = 0.01 dx^2, 0.9973 with 1e-4 dx^2,
+// 0.9956 at h/dx 2: a viscous decay that slow at any resolution. In the IISPH Taylor-Green vortex
+// (h/dx 1.5, eta^2 = 1e-4 dx^2) the energy error at t = 2 L/U went from -3.56 / -0.55 / +1.26 %
+// at L/dx 25 / 50 / 100 to -4.55 / -1.52 / +0.36 % (falling with resolution).
+//
 // Example specification (system/sphDict):
 //   viscosity:
 //     model: morris
 //     minimumDistanceFactor: 0.01
+//     latticeCorrection: false  # true: mu / latticeMoment (see above)
 //     solution: explicit        # or implicit (Eq. 3-22, solvers/common/ImplicitViscosity.hpp)
 //     implicit: {tolerance: 1.0e-6, maxIterations: 200}
 //
 // Reference: J.P. Morris, P.J. Fox, Y. Zhu (1997), Modeling low Reynolds number incompressible
 // flows using SPH, J. Comput. Phys. 136:214-226.
 
+#include <cmath>
+
 namespace sluice::models {
 
 class MorrisViscosity {
 public:
     static constexpr const char* name = "morris";
+
+    /// The second moment of the pair term on the lattice of spacing dx (see above) [-].
+    template <int Dim, class Kernel>
+    static double latticeMoment(const Kernel& W, double dx, double eta2) {
+        const int reach = static_cast<int>(std::ceil(W.supportRadius() / dx));
+        const int reachZ = Dim == 3 ? reach : 0;
+        double sum = 0.0;
+        for (int k = -reachZ; k <= reachZ; ++k) {
+            for (int j = -reach; j <= reach; ++j) {
+                for (int i = -reach; i <= reach; ++i) {
+                    const double r2 = dx * dx * double(i * i + j * j + k * k);
+                    if (r2 > 0.0) {
+                        sum -= dx * dx * i * i * W.F(std::sqrt(r2)) * r2 / (r2 + eta2);
+                    }
+                }
+            }
+        }
+        return sum * std::pow(dx, Dim);
+    }
 
     /// @param mu  dynamic viscosity [Pa s] (one fluid: mu_a = mu_b)
     /// @param eta2  eta^2 of Eq. 3-21 [m^2]

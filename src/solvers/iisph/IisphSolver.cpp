@@ -131,6 +131,12 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     }
     sigma_ = latticeKernelSum() * std::pow(dx_, Dim);
 
+    if (data.sph.viscosity.latticeCorrection) {
+        const double moment = models::MorrisViscosity::latticeMoment<Dim>(W_, dx_, eta2_);
+        mu_ /= moment;
+        log << "Morris lattice correction: mu divided by the lattice's second moment "
+            << core::formatNumber(moment) << "\n";
+    }
     log << "IISPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
         << " wall particles (" << wallType << " walls), dx = " << core::formatNumber(dx_) << " m\n"
         << "  particle mass rho0 dx^d = " << core::formatNumber(mass)

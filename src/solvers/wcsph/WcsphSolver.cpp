@@ -138,6 +138,12 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         computeAcceleration();
     }
 
+    if (data.sph.viscosity.latticeCorrection) {
+        const double moment = models::MorrisViscosity::latticeMoment<Dim>(W_, dx_, eta2_);
+        mu_ /= moment;
+        log << "Morris lattice correction: mu divided by the lattice's second moment "
+            << core::formatNumber(moment) << "\n";
+    }
     log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
         << " wall particles, dx = " << core::formatNumber(dx_) << " m\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)

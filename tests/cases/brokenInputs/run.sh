@@ -360,6 +360,10 @@ broken iisphClosedWithWalls iisphSolver system/sphDict 10 "freeSurface: false ne
 broken iisphRelativeToleranceOutOfRange iisphSolver system/sphDict 10 "expected a number in (0, 1), found '2'" < <(iisphDict "pressureSolver:
   relativeTolerance: 2")
 
+broken latticeCorrectionNotMorris iisphSolver system/sphDict 11 "latticeCorrection is for model: morris (found model: cleary)" < <(iisphDict "viscosity:
+  model: cleary
+  latticeCorrection: true")
+
 broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'" < <(solverDict "equationOfState:
   pressureDegree: 0")
 

@@ -1,1 +1,2 @@
-sluice_unit_test(models test_WallMotion.cpp test_AdamiWall.cpp test_SunParticleShifting.cpp)
+sluice_unit_test(models test_WallMotion.cpp test_AdamiWall.cpp test_SunParticleShifting.cpp
+                 test_MorrisViscosity.cpp)
