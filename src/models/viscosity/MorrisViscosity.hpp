@@ -28,6 +28,8 @@
 // Reference: J.P. Morris, P.J. Fox, Y. Zhu (1997), Modeling low Reynolds number incompressible
 // flows using SPH, J. Comput. Phys. 136:214-226.
 
+#include "kernels/LatticeSum.hpp"
+
 #include <cmath>
 
 namespace sluice::models {
@@ -39,20 +41,11 @@ public:
     /// The second moment of the pair term on the lattice of spacing dx (see above) [-].
     template <int Dim, class Kernel>
     static double latticeMoment(const Kernel& W, double dx, double eta2) {
-        const int reach = static_cast<int>(std::ceil(W.supportRadius() / dx));
-        const int reachZ = Dim == 3 ? reach : 0;
-        double sum = 0.0;
-        for (int k = -reachZ; k <= reachZ; ++k) {
-            for (int j = -reach; j <= reach; ++j) {
-                for (int i = -reach; i <= reach; ++i) {
-                    const double r2 = dx * dx * double(i * i + j * j + k * k);
-                    if (r2 > 0.0) {
-                        sum -= dx * dx * i * i * W.F(std::sqrt(r2)) * r2 / (r2 + eta2);
-                    }
-                }
-            }
-        }
-        return sum * std::pow(dx, Dim);
+        return std::pow(dx, Dim) *
+               kernels::latticeSum<Dim>(W.supportRadius(), dx, [&](int i, int n) {
+                   const double r2 = dx * dx * double(n);
+                   return n > 0 ? -dx * dx * i * i * W.F(std::sqrt(r2)) * r2 / (r2 + eta2) : 0.0;
+               });
     }
 
     /// @param mu  dynamic viscosity [Pa s] (one fluid: mu_a = mu_b)

@@ -2,6 +2,7 @@
 
 #include "core/Strings.hpp"
 #include "io/TimeDirectories.hpp"
+#include "kernels/LatticeSum.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
 #include "solvers/common/StageTimer.hpp"
 #include "solvers/common/createFunctionObjects.hpp"
@@ -170,17 +171,8 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
 
 template <int Dim, class Kernel>
 double IisphSolver<Dim, Kernel>::latticeKernelSum() const {
-    const int reach = static_cast<int>(std::ceil(W_.supportRadius() / dx_));
-    const int reachZ = Dim == 3 ? reach : 0;
-    double sum = 0.0;
-    for (int k = -reachZ; k <= reachZ; ++k) {
-        for (int j = -reach; j <= reach; ++j) {
-            for (int i = -reach; i <= reach; ++i) {
-                sum += W_.W(dx_ * std::sqrt(double(i * i + j * j + k * k)));
-            }
-        }
-    }
-    return sum;
+    return kernels::latticeSum<Dim>(W_.supportRadius(), dx_,
+                                    [&](int, int n) { return W_.W(dx_ * std::sqrt(double(n))); });
 }
 
 template <int Dim, class Kernel>
