@@ -1,10 +1,12 @@
 #pragma once
-// Kernel selection by name. The kernel and the dimension are template parameters of every hot
-// loop; visitKernel() turns the names in system/sphDict into those types once, at start-up.
+// The kernel catalogue: one list of kernel types drives the names a user may write under
+// kernel.type (with did-you-mean), their support radii, and the dispatch from the name to the
+// type, done once at start-up, so that every pair loop is compiled for the kernel chosen.
+// Adding a kernel is its file plus one entry in KernelCatalogue.
 //
-//   kernels::visitKernel(kernels::kernelTypeFromName("wendlandC2"), 2, h,
-//                        [&](const auto& W) { solver.run(W); });
+//   kernels::withKernel<2>("wendlandC2", h, [&](const auto& W) { solver.run(W); });
 
+#include "core/Catalogue.hpp"
 #include "kernels/CubicSpline.hpp"
 #include "kernels/QuinticSpline.hpp"
 #include "kernels/WendlandC2.hpp"
@@ -16,52 +18,25 @@
 
 namespace sluice::kernels {
 
-enum class KernelType { cubicSpline, wendlandC2, quinticSpline };
+/// Every kernel, in `Dim` dimensions.
+template <int Dim>
+using KernelCatalogue = core::Catalogue<CubicSpline<Dim>, WendlandC2<Dim>, QuinticSpline<Dim>>;
 
-/// The names a user may write under kernel.type, in the order of KernelType.
+/// The names a user may write under kernel.type.
 inline std::vector<std::string> kernelNames() {
-    return {"cubicSpline", "wendlandC2", "quinticSpline"};
+    return KernelCatalogue<2>::names();
 }
 
-/// Throws std::invalid_argument for an unknown name (callers use Dictionary::getChoice first).
-inline KernelType kernelTypeFromName(const std::string& name) {
-    const auto names = kernelNames();
-    for (std::size_t i = 0; i < names.size(); ++i) {
-        if (names[i] == name) {
-            return static_cast<KernelType>(i);
-        }
-    }
-    throw std::invalid_argument("unknown kernel '" + name + "'");
+/// Support radius / h of the kernel called `name`.
+inline double supportFactor(const std::string& name) {
+    return KernelCatalogue<2>::visit(name, []<class K>() { return K::supportFactor; });
 }
 
-/// Support radius / h of a kernel type.
-inline double supportFactor(KernelType type) {
-    return type == KernelType::quinticSpline ? QuinticSpline<2>::supportFactor
-                                             : CubicSpline<2>::supportFactor;
-}
-
-/// Calls f(kernel) with the kernel object of `type` in `dimensions` (2 or 3) and smoothing length
-/// h.
-template <class F>
-decltype(auto) visitKernel(KernelType type, int dimensions, double h, F&& f) {
-    const auto inDimension = [&]<int Dim>() -> decltype(auto) {
-        switch (type) {
-        case KernelType::cubicSpline:
-            return std::forward<F>(f)(CubicSpline<Dim>(h));
-        case KernelType::wendlandC2:
-            return std::forward<F>(f)(WendlandC2<Dim>(h));
-        case KernelType::quinticSpline:
-            return std::forward<F>(f)(QuinticSpline<Dim>(h));
-        }
-        throw std::logic_error("unhandled kernel type");
-    };
-    if (dimensions == 2) {
-        return inDimension.template operator()<2>();
-    }
-    if (dimensions == 3) {
-        return inDimension.template operator()<3>();
-    }
-    throw std::invalid_argument("kernels are defined in 2 and 3 dimensions");
+/// Returns f(kernel) with the kernel object called `name` in `Dim` dimensions and smoothing
+/// length h; an unknown name throws core::UnknownNameError.
+template <int Dim, class F>
+decltype(auto) withKernel(const std::string& name, double h, F&& f) {
+    return KernelCatalogue<Dim>::visit(name, [&]<class K>() -> decltype(auto) { return f(K(h)); });
 }
 
 } // namespace sluice::kernels

@@ -51,7 +51,7 @@ void checkParticles(const std::filesystem::path& file, const io::SphDict& sph,
                                    " records no particleSpacing; give particleSpacing here");
     }
     const double h = sph.kernel.smoothingLengthRatio * dx;
-    const double support = h * kernels::supportFactor(kernels::kernelTypeFromName(sph.kernel.type));
+    const double support = h * kernels::supportFactor(sph.kernel.type);
     core::info("Particles " + file.string() + " at time " + core::formatNumber(data.time) + ":");
     core::info("  fluid " + std::to_string(count[0]) + ", wall " + std::to_string(count[1]) +
                ", moving wall " + std::to_string(count[2]));

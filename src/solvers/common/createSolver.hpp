@@ -16,15 +16,11 @@ namespace sluice::solvers {
 
 template <template <int, class> class Solver, int Dim>
 std::unique_ptr<StepSolver> createSolver(CaseData<Dim> data, std::ostream& log) {
-    switch (kernels::kernelTypeFromName(data.sph.kernel.type)) {
-    case kernels::KernelType::cubicSpline:
-        return std::make_unique<Solver<Dim, kernels::CubicSpline<Dim>>>(std::move(data), log);
-    case kernels::KernelType::wendlandC2:
-        return std::make_unique<Solver<Dim, kernels::WendlandC2<Dim>>>(std::move(data), log);
-    case kernels::KernelType::quinticSpline:
-        return std::make_unique<Solver<Dim, kernels::QuinticSpline<Dim>>>(std::move(data), log);
-    }
-    throw std::logic_error("unhandled kernel type");
+    // Instantiates Solver<Dim, K> for every kernel K of the catalogue.
+    return kernels::KernelCatalogue<Dim>::visit(
+        data.sph.kernel.type, [&]<class Kernel>() -> std::unique_ptr<StepSolver> {
+            return std::make_unique<Solver<Dim, Kernel>>(std::move(data), log);
+        });
 }
 
 template <template <int, class> class Solver>

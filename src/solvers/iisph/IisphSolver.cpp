@@ -371,6 +371,8 @@ std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,
     return solvers::createSolver<IisphSolver>(caseDir, sph, log);
 }
 
+// The kernels that tests and benchmarks construct this class with directly; createSolver above
+// instantiates it for every kernel of kernels::KernelCatalogue.
 template class IisphSolver<2, kernels::CubicSpline<2>>;
 template class IisphSolver<2, kernels::WendlandC2<2>>;
 template class IisphSolver<2, kernels::QuinticSpline<2>>;

@@ -22,15 +22,20 @@ struct KernelCase {
 template <class T>
 class KernelProperties : public ::testing::Test {};
 
-template <template <int> class K, int D>
+template <class K, int D>
 struct Tag {
-    using Kernel = K<D>;
+    using Kernel = K;
     static constexpr int dim = D;
 };
 
-using AllKernels =
-    ::testing::Types<Tag<CubicSpline, 2>, Tag<CubicSpline, 3>, Tag<WendlandC2, 2>,
-                     Tag<WendlandC2, 3>, Tag<QuinticSpline, 2>, Tag<QuinticSpline, 3>>;
+/// Every kernel of the catalogue, in 2D and 3D: a kernel added to it is tested here unchanged.
+template <class Catalogue2, class Catalogue3>
+struct TagsOf;
+template <class... K2, class... K3>
+struct TagsOf<sluice::core::Catalogue<K2...>, sluice::core::Catalogue<K3...>> {
+    using type = ::testing::Types<Tag<K2, 2>..., Tag<K3, 3>...>;
+};
+using AllKernels = TagsOf<KernelCatalogue<2>, KernelCatalogue<3>>::type;
 TYPED_TEST_SUITE(KernelProperties, AllKernels);
 
 /// The integral of W over space, by composite 8-point Gauss-Legendre on intervals that never
@@ -189,16 +194,16 @@ TYPED_TEST(KernelProperties, PartitionOfUnityAtHOverDx13) {
 }
 
 TEST(KernelSelection, NamesMapToTypesAndSupport) {
-    EXPECT_EQ(kernelTypeFromName("wendlandC2"), KernelType::wendlandC2);
-    EXPECT_EQ(kernelTypeFromName("cubicSpline"), KernelType::cubicSpline);
-    EXPECT_EQ(kernelTypeFromName("quinticSpline"), KernelType::quinticSpline);
-    EXPECT_THROW(kernelTypeFromName("gaussian"), std::invalid_argument);
-    EXPECT_DOUBLE_EQ(supportFactor(KernelType::quinticSpline), 3.0);
-    EXPECT_DOUBLE_EQ(supportFactor(KernelType::wendlandC2), 2.0);
-    const double w =
-        visitKernel(KernelType::wendlandC2, 3, 0.1, [](const auto& W) { return W.W(0.0); });
+    EXPECT_EQ(kernelNames(),
+              (std::vector<std::string>{"cubicSpline", "wendlandC2", "quinticSpline"}));
+    EXPECT_DOUBLE_EQ(supportFactor("quinticSpline"), 3.0);
+    EXPECT_DOUBLE_EQ(supportFactor("wendlandC2"), 2.0);
+    EXPECT_THROW(supportFactor("gaussian"), sluice::core::UnknownNameError);
+    const double w = withKernel<3>("wendlandC2", 0.1, [](const auto& W) { return W.W(0.0); });
     EXPECT_DOUBLE_EQ(w, WendlandC2<3>(0.1).W(0.0));
-    EXPECT_THROW(
-        visitKernel(KernelType::wendlandC2, 1, 0.1, [](const auto& W) { return W.W(0.0); }),
-        std::invalid_argument);
+    const std::string name =
+        withKernel<2>("quinticSpline", 0.1, []<class K>(const K&) { return std::string(K::name); });
+    EXPECT_EQ(name, "quinticSpline");
+    EXPECT_THROW(withKernel<2>("gaussian", 0.1, [](const auto& W) { return W.W(0.0); }),
+                 sluice::core::UnknownNameError);
 }
