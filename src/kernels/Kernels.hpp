@@ -10,6 +10,7 @@
 #include "kernels/CubicSpline.hpp"
 #include "kernels/QuinticSpline.hpp"
 #include "kernels/WendlandC2.hpp"
+#include "kernels/WendlandC4.hpp"
 
 #include <stdexcept>
 #include <string>
@@ -20,7 +21,8 @@ namespace sluice::kernels {
 
 /// Every kernel, in `Dim` dimensions.
 template <int Dim>
-using KernelCatalogue = core::Catalogue<CubicSpline<Dim>, WendlandC2<Dim>, QuinticSpline<Dim>>;
+using KernelCatalogue =
+    core::Catalogue<CubicSpline<Dim>, WendlandC2<Dim>, QuinticSpline<Dim>, WendlandC4<Dim>>;
 
 /// The names a user may write under kernel.type.
 inline std::vector<std::string> kernelNames() {

@@ -194,16 +194,32 @@ TYPED_TEST(KernelProperties, PartitionOfUnityAtHOverDx13) {
 }
 
 TEST(KernelSelection, NamesMapToTypesAndSupport) {
-    EXPECT_EQ(kernelNames(),
-              (std::vector<std::string>{"cubicSpline", "wendlandC2", "quinticSpline"}));
+    EXPECT_EQ(kernelNames(), (std::vector<std::string>{"cubicSpline", "wendlandC2", "quinticSpline",
+                                                       "wendlandC4"}));
     EXPECT_DOUBLE_EQ(supportFactor("quinticSpline"), 3.0);
     EXPECT_DOUBLE_EQ(supportFactor("wendlandC2"), 2.0);
+    EXPECT_DOUBLE_EQ(supportFactor("wendlandC4"), 2.0);
     EXPECT_THROW(supportFactor("gaussian"), sluice::core::UnknownNameError);
     const double w = withKernel<3>("wendlandC2", 0.1, [](const auto& W) { return W.W(0.0); });
     EXPECT_DOUBLE_EQ(w, WendlandC2<3>(0.1).W(0.0));
     const std::string name =
-        withKernel<2>("quinticSpline", 0.1, []<class K>(const K&) { return std::string(K::name); });
-    EXPECT_EQ(name, "quinticSpline");
+        withKernel<2>("wendlandC4", 0.1, []<class K>(const K&) { return std::string(K::name); });
+    EXPECT_EQ(name, "wendlandC4");
     EXPECT_THROW(withKernel<2>("gaussian", 0.1, [](const auto& W) { return W.W(0.0); }),
                  sluice::core::UnknownNameError);
+}
+
+TEST(WendlandC4, ValuesAgainstTheFormula) {
+    // W(q) = alpha (1 - q/2)^6 (35/12 q^2 + 3 q + 1), by hand at q = 0, 1 and 1.5 with h = 1:
+    // 2D alpha = 9 / (4 pi), 3D alpha = 495 / (256 pi).
+    const double a2 = 9.0 / (4.0 * std::numbers::pi);
+    const double a3 = 495.0 / (256.0 * std::numbers::pi);
+    const WendlandC4<2> w2(1.0);
+    const WendlandC4<3> w3(1.0);
+    EXPECT_NEAR(w2.W(0.0), a2, 1e-15);
+    EXPECT_NEAR(w2.W(1.0), a2 * std::pow(0.5, 6) * (35.0 / 12.0 + 4.0), 1e-15);
+    EXPECT_NEAR(w3.W(1.5), a3 * std::pow(0.25, 6) * (35.0 / 12.0 * 2.25 + 5.5), 1e-15);
+    EXPECT_EQ(w3.W(2.0), 0.0);
+    // dW/dq = -7/3 alpha q (5 q + 2) (1 - q/2)^5 at q = 1.
+    EXPECT_NEAR(w2.dWdr(1.0), -7.0 / 3.0 * a2 * 7.0 * std::pow(0.5, 5), 1e-14);
 }
