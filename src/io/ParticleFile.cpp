@@ -45,12 +45,20 @@ private:
     vtkNew<vtkCallbackCommand> callback_;
 };
 
+/// The last line of VTK's messages, without the address VTK prints after a class name
+/// ("vtkXMLPolyDataReader (0x55e6...): ..."), which means nothing to a user.
 std::string firstLine(std::string s) {
     while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) {
         s.pop_back();
     }
     const auto pos = s.rfind('\n');
-    return pos == std::string::npos ? s : s.substr(pos + 1);
+    std::string line = pos == std::string::npos ? s : s.substr(pos + 1);
+    const auto open = line.find(" (0x");
+    const auto close = open == std::string::npos ? open : line.find(')', open);
+    if (close != std::string::npos) {
+        line.erase(open, close - open + 1);
+    }
+    return line;
 }
 
 vtkSmartPointer<vtkDoubleArray> doubleArray(const char* name, int components, vtkIdType n) {

@@ -3,6 +3,7 @@
 #include "core/Log.hpp"
 #include "integration/ArkodeMethods.hpp"
 #include "kernels/Kernels.hpp"
+#include "models/viscosity/ViscosityModels.hpp"
 
 namespace sluice::io {
 
@@ -45,6 +46,11 @@ DomainSettings readDomain(const Dictionary& d, int dim) {
 
 } // namespace
 
+core::Dictionary SphDict::section(const std::string& name) const {
+    return dictionary ? dictionary->subDictOrEmpty(name)
+                      : Dictionary::fromString("{}", file.empty() ? "system/sphDict" : file);
+}
+
 SphDict readSphDict(const std::filesystem::path& file) {
     const auto dict = Dictionary::fromFile(file);
     dict.warnUnknownKeys({"solver", "dimensions", "particleSpacing", "domain", "kernel",
@@ -53,6 +59,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
                           "particleShifting"});
     SphDict s;
     s.file = file.string();
+    s.dictionary = dict;
     s.solver = dict.getChoiceOr("solver", {"wcsph", "iisph"}, s.solver);
     s.dimensions = readDimensions(dict);
     if (dict.has("particleSpacing")) {
@@ -92,21 +99,13 @@ SphDict readSphDict(const std::filesystem::path& file) {
     tc.stabilityNegativeFactor = tensile.getOr<double>(
         "stabilityNegativeFactor", tc.stabilityNegativeFactor, core::nonNegative<double>());
 
+    // The model's own keys, and the warnings for keys it does not use, are the model's
+    // (models::createViscosity, when the solver is set up).
     const auto visc = dict.subDictOrEmpty("viscosity");
-    visc.warnUnknownKeys({"model", "minimumDistanceFactor", "clearyFactor", "solution", "implicit",
-                          "latticeCorrection"});
     auto& v = s.viscosity;
-    v.model = visc.getChoiceOr("model", {"morris", "cleary", "none"}, v.model);
+    v.model = visc.getChoiceOr("model", models::ViscosityCatalogue::names(), v.model);
     v.minimumDistanceFactor = visc.getOr<double>("minimumDistanceFactor", v.minimumDistanceFactor,
                                                  core::inOpenRange(0.0, 1.0));
-    v.latticeCorrection = visc.getOr<bool>("latticeCorrection", v.latticeCorrection);
-    if (v.latticeCorrection && v.model != "morris") {
-        visc.failWith("latticeCorrection",
-                      "latticeCorrection is for model: morris (found model: " + v.model + ")");
-    }
-    if (visc.has("clearyFactor")) {
-        v.clearyFactor = visc.get<double>("clearyFactor", core::positive<double>());
-    }
     v.solution = visc.getChoiceOr("solution", {"explicit", "implicit"}, v.solution);
     const auto implicit = visc.subDictOrEmpty("implicit");
     implicit.warnUnknownKeys({"tolerance", "maxIterations"});

@@ -22,6 +22,11 @@ struct DomainSettings {
 
 struct SphDict {
     std::string file;
+    /// The dictionary as read, with the file and line of every entry, for the models that read
+    /// their own keys and for errors found after reading; absent for a SphDict made in code.
+    std::optional<core::Dictionary> dictionary;
+    /// The sub-dictionary `name` of `dictionary` (errors name its lines), or an empty one.
+    core::Dictionary section(const std::string& name) const;
     std::string solver = "wcsph"; ///< wcsph | iisph
     int dimensions = 2;
     std::optional<double> particleSpacing; ///< [m]; else from 0/particles.vtp
@@ -43,11 +48,11 @@ struct SphDict {
         double stabilityNegativeFactor = 0.0; ///< K_neg
     } tensileCorrection;
 
+    /// The keys every viscosity model sees; a model's own keys (clearyFactor, alpha, ...) it
+    /// reads itself from section("viscosity") (models/viscosity/ViscosityModels.hpp).
     struct Viscosity {
-        std::string model = "morris";        ///< morris | cleary | none
+        std::string model = "morris";        ///< a name of models::ViscosityCatalogue
         double minimumDistanceFactor = 0.01; ///< eta^2 = factor dx^2 (Eq. 3-21)
-        bool latticeCorrection = false;      ///< morris: mu / the lattice's second moment
-        std::optional<double> clearyFactor;  ///< xi (Eq. 3-20); default defaultClearyFactor(d)
         std::string solution = "explicit";   ///< explicit | implicit
         double implicitTolerance = 1.0e-6;
         int implicitMaxIterations = 200;
@@ -95,12 +100,6 @@ struct SphDict {
         double absoluteTolerance = 1.0e-8;
     } integrator;
 };
-
-/// The default xi of Eq. 3-20 at h/dx = 1.3: 4.963 in 2D (Cleary 1998), 5.8 in 3D (calibrated
-/// with the 3D Poiseuille flow: 4.963 left the profile 17 % fast, 5.8 within 0.8 %).
-inline double defaultClearyFactor(int dimensions) {
-    return dimensions == 3 ? 5.8 : 4.963;
-}
 
 /// Reads and checks system/sphDict; problems are core::InputError, unknown keys warnings.
 SphDict readSphDict(const std::filesystem::path& file);

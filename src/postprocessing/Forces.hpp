@@ -60,44 +60,43 @@ public:
         const auto& set = c.set;
         const auto& ph = c.physics;
         Vec pressure = Vec::Zero(), viscous = Vec::Zero();
-        models::withViscosityModel(
-            ph.viscosityModel, ph.mu, ph.eta2, ph.clearyFactor, [&](const auto& viscosity) {
-                for (std::size_t w = 0; w < set.size(); ++w) {
-                    if (set.kindOf(w) == particles::Kind::fluid || !region_.contains(set.id[w])) {
-                        continue;
-                    }
-                    const Vec xw = set.position[w];
-                    double sumW = 0.0;
-                    Vec sumV = Vec::Zero();
-                    c.search.forEachNeighbourOf(xw, set.position, [&](std::size_t f) {
-                        if (set.kindOf(f) == particles::Kind::fluid) {
-                            const double wf = ph.W(c.search.separation(xw, set.position[f]).norm());
-                            sumW += wf;
-                            sumV += wf * set.velocity[f];
-                        }
-                    });
-                    if (sumW == 0.0) {
-                        continue;
-                    }
-                    const Vec vw = 2.0 * set.velocity[w] - sumV / sumW;
-                    const double rhow = set.density[w];
-                    const double pw = set.pressure[w] / (rhow * rhow);
-                    c.search.forEachNeighbourOf(xw, set.position, [&](std::size_t a) {
-                        if (set.kindOf(a) != particles::Kind::fluid) {
-                            return;
-                        }
-                        const Vec raw = c.search.separation(set.position[a], xw);
-                        const double r2 = raw.squaredNorm();
-                        const Vec gradW = ph.F(std::sqrt(r2)) * raw;
-                        const double rhoa = set.density[a];
-                        pressure +=
-                            (set.mass[a] * set.mass[w] * (set.pressure[a] / (rhoa * rhoa) + pw)) *
-                            gradW;
-                        viscous -= set.mass[a] * viscosity.pair(set.mass[w], rhoa, rhow, raw, r2,
-                                                                Vec(set.velocity[a] - vw), gradW);
-                    });
+        models::withViscosity(ph.viscosity, [&](const auto& viscosity) {
+            for (std::size_t w = 0; w < set.size(); ++w) {
+                if (set.kindOf(w) == particles::Kind::fluid || !region_.contains(set.id[w])) {
+                    continue;
                 }
-            });
+                const Vec xw = set.position[w];
+                double sumW = 0.0;
+                Vec sumV = Vec::Zero();
+                c.search.forEachNeighbourOf(xw, set.position, [&](std::size_t f) {
+                    if (set.kindOf(f) == particles::Kind::fluid) {
+                        const double wf = ph.W(c.search.separation(xw, set.position[f]).norm());
+                        sumW += wf;
+                        sumV += wf * set.velocity[f];
+                    }
+                });
+                if (sumW == 0.0) {
+                    continue;
+                }
+                const Vec vw = 2.0 * set.velocity[w] - sumV / sumW;
+                const double rhow = set.density[w];
+                const double pw = set.pressure[w] / (rhow * rhow);
+                c.search.forEachNeighbourOf(xw, set.position, [&](std::size_t a) {
+                    if (set.kindOf(a) != particles::Kind::fluid) {
+                        return;
+                    }
+                    const Vec raw = c.search.separation(set.position[a], xw);
+                    const double r2 = raw.squaredNorm();
+                    const Vec gradW = ph.F(std::sqrt(r2)) * raw;
+                    const double rhoa = set.density[a];
+                    pressure +=
+                        (set.mass[a] * set.mass[w] * (set.pressure[a] / (rhoa * rhoa) + pw)) *
+                        gradW;
+                    viscous -= set.mass[a] * viscosity.pair(set.mass[w], rhoa, rhow, raw, r2,
+                                                            Vec(set.velocity[a] - vw), gradW);
+                });
+            }
+        });
         std::vector<double> row;
         for (const Vec& v : {Vec(pressure + viscous), pressure, viscous}) {
             appendVector<Dim>(row, v);

@@ -13,6 +13,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 #include "io/ParticleFile.hpp"
+#include "models/viscosity/ViscosityModels.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -33,10 +34,7 @@ struct Physics {
     double dx = 0.0;                 ///< particle spacing [m]
     double rho0 = 1000.0;            ///< [kg/m^3]
     Vec gravity = Vec::Zero();       ///< [m/s^2]
-    std::string viscosityModel = "none";
-    double mu = 0.0;           ///< dynamic viscosity [Pa s]
-    double eta2 = 0.0;         ///< Eq. 3-21 [m^2]
-    double clearyFactor = 0.0; ///< xi of Eq. 3-20
+    models::ViscosityModel viscosity = models::NoViscosity{}; ///< the solver's own model
 };
 
 /// The state a function object measures: the particles, a cell list of their positions (for

@@ -76,18 +76,12 @@ long intervalIndex(double t, double interval) {
 } // namespace
 
 template <int Dim>
-FunctionObjects<Dim>::FunctionObjects(const fs::path& caseDir, const fs::path& sphDictFile,
-                                      double startTime, bool restarted,
+FunctionObjects<Dim>::FunctionObjects(const core::Dictionary& functions, double startTime,
                                       const std::vector<io::RegionRange>& regions,
                                       Physics<Dim> physics,
                                       const std::optional<particles::PeriodicDomain<Dim>>& domain)
     : physics_(std::move(physics))
     , search_(physics_.supportRadius, domain) {
-    const auto dict = core::Dictionary::fromFile(sphDictFile);
-    if (!dict.has("functions")) {
-        return;
-    }
-    const auto functions = dict.subDict("functions");
     const auto& types = functionObjectTypes<Dim>();
     for (const auto& name : functions.keys()) {
         const auto d = functions.subDict(name);
@@ -102,6 +96,10 @@ FunctionObjects<Dim>::FunctionObjects(const fs::path& caseDir, const fs::path& s
         e.lastIndex = e.interval > 0.0 ? intervalIndex(startTime, e.interval) : 0;
         entries_.push_back(std::move(e));
     }
+}
+
+template <int Dim>
+void FunctionObjects<Dim>::open(const fs::path& caseDir, double startTime, bool restarted) {
     for (auto& e : entries_) {
         const fs::path dir = caseDir / "postProcessing" / e.name;
         if (!restarted) {

@@ -33,11 +33,14 @@ namespace sluice::postprocessing {
 template <int Dim>
 class FunctionObjects {
 public:
-    /// Reads `functions:` of `sphDictFile` (none: nothing to do) and prepares postProcessing/.
-    FunctionObjects(const std::filesystem::path& caseDir, const std::filesystem::path& sphDictFile,
-                    double startTime, bool restarted, const std::vector<io::RegionRange>& regions,
-                    Physics<Dim> physics,
+    /// Builds the objects of `functions` (the `functions:` sub-dictionary of system/sphDict,
+    /// empty: nothing to do), each checking its own keys; nothing is written before open().
+    FunctionObjects(const core::Dictionary& functions, double startTime,
+                    const std::vector<io::RegionRange>& regions, Physics<Dim> physics,
                     const std::optional<particles::PeriodicDomain<Dim>>& domain);
+    /// Prepares postProcessing/ of `caseDir` for a run from `startTime` (see above); until
+    /// then execute() evaluates the objects and writes nothing (checkCase).
+    void open(const std::filesystem::path& caseDir, double startTime, bool restarted);
     ~FunctionObjects();
 
     bool empty() const { return entries_.empty(); }

@@ -9,7 +9,9 @@ add_test(NAME case.damBreak2D.particleGenInParaView
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/damBreak2D/run.sh)
 add_test(NAME case.runFunctions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions/run.sh)
+add_test(NAME case.checkCase COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkCase/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
+                     case.checkCase
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)

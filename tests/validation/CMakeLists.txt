@@ -14,7 +14,8 @@ endfunction()
 
 sluice_validation_test(test_validation_wcsph 600 test_wcsphHydrostaticTank.cpp
                        test_wcsphDamBreak.cpp test_wcsphPoiseuille.cpp
-                       test_wcsphTensileCorrection.cpp test_damBreakShifting.cpp)
+                       test_wcsphTensileCorrection.cpp test_damBreakShifting.cpp
+                       test_modelOptions.cpp)
 sluice_validation_test(test_validation_iisph 600 test_iisph.cpp)
 sluice_validation_test(test_validation_viscosity 600 test_viscousPoiseuille.cpp test_arkode.cpp)
 sluice_validation_test(test_validation_postprocessing 600 test_functionObjects.cpp

@@ -184,6 +184,6 @@ TEST(WcsphPoiseuille, ClearyDefaultFactorIsCalibratedIn3D) {
     EXPECT_EQ(rc, 0) << log.str();
     std::printf("poiseuille3D cleary (clearyFactor %.3g by default), L/dx = 10: steady max error "
                 "%.2f %% of u_max\n",
-                io::defaultClearyFactor(3), 100 * worst);
+                models::ClearyViscosity::defaultFactor(3), 100 * worst);
     EXPECT_LT(worst, 0.02);
 }

@@ -1,4 +1,4 @@
 add_executable(checkCase checkCase.cpp)
-target_link_libraries(checkCase PRIVATE sluice::io sluice::core sluice::kernels)
+target_link_libraries(checkCase PRIVATE sluice::solvers)
 sluice_set_warnings(checkCase)
 install(TARGETS checkCase RUNTIME DESTINATION bin)

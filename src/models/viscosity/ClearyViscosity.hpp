@@ -8,7 +8,7 @@
 // xi = clearyFactor, eta^2 = minimumDistanceFactor dx^2 (Eq. 3-21). For one fluid
 // 4 mu_a mu_b / (mu_a + mu_b) = 2 mu. A Taylor expansion gives xi = d + 2 (4 in 2D, 5 in 3D) in
 // the continuum limit; on a lattice at h/dx = 1.3 the effective value is about 5.0 in 2D and
-// 5.8 in 3D (formulation §2.10). Defaults (io::defaultClearyFactor), calibrated against
+// 5.8 in 3D (formulation §2.10). Defaults (defaultFactor), calibrated against
 // Poiseuille flow at h/dx = 1.3 (tests/validation/test_wcsphPoiseuille.cpp): 4.963 in 2D
 // (Cleary's value; steady profile within 0.3 % of u_max) and 5.8 in 3D (4.963 left it 17 %
 // fast). At larger h/dx the right value falls towards d + 2 (about 4.2 in 2D at h/dx = 2).
@@ -16,18 +16,56 @@
 // Example specification (system/sphDict):
 //   viscosity:
 //     model: cleary
-//     clearyFactor: 4.963       # default: 4.963 in 2D, 5.8 in 3D
+//     clearyFactor: 4.963       # default: 4.963 in 2D, 5.8 in 3D (a warning away from
+//                               # wendlandC2 at h/dx 1.3, where it was calibrated)
 //     minimumDistanceFactor: 0.01
 //     solution: explicit        # or implicit (Eq. 3-22, solvers/common/ImplicitViscosity.hpp)
 //
 // Reference: P.W. Cleary (1998), Modelling confined multi-material heat and mass flows using
 // SPH, Appl. Math. Modelling 22:981-993.
 
+#include "core/Dictionary.hpp"
+#include "core/Log.hpp"
+#include "core/Strings.hpp"
+#include "models/viscosity/ViscosityContext.hpp"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
 namespace sluice::models {
 
 class ClearyViscosity {
 public:
     static constexpr const char* name = "cleary";
+    static constexpr bool linear = true; ///< in v_ab: the implicit solve can take it
+    static std::vector<std::string> keys() { return {"clearyFactor"}; }
+
+    /// The default xi at h/dx = 1.3: 4.963 in 2D (Cleary 1998), 5.8 in 3D (calibrated with the
+    /// 3D Poiseuille flow: 4.963 left the profile 17 % fast, 5.8 within 0.8 %).
+    static double defaultFactor(int dimensions) { return dimensions == 3 ? 5.8 : 4.963; }
+
+    template <int Dim, class Kernel>
+    static ClearyViscosity fromDict(const core::Dictionary& d, const ViscosityContext& c,
+                                    const Kernel&) {
+        if (!d.has("clearyFactor") &&
+            (std::string(Kernel::name) != "wendlandC2" || std::abs(c.h / c.dx - 1.3) > 0.05)) {
+            core::warning(d.file() + ":" + std::to_string(d.line()) +
+                          ": viscosity model cleary: the default clearyFactor " +
+                          core::formatNumber(defaultFactor(Dim)) +
+                          " is calibrated for wendlandC2 at smoothingLengthRatio 1.3; with " +
+                          Kernel::name + " at " + core::formatNumber(c.h / c.dx) +
+                          " calibrate clearyFactor for the case (it tends to d + 2 = " +
+                          std::to_string(Dim + 2) + " as h/dx grows; doc/theory.md §6.3)");
+        }
+        const double xi =
+            d.getOr<double>("clearyFactor", defaultFactor(Dim), core::positive<double>());
+        ClearyViscosity model(c.mu, c.eta2, xi);
+        model.nu_ = c.nu;
+        model.xi_ = xi;
+        model.stiffness_ = 3.0 * xi / (Dim + 2.0);
+        return model;
+    }
 
     /// @param mu  dynamic viscosity [Pa s]; @param eta2 [m^2]; @param xi  clearyFactor
     ClearyViscosity(double mu, double eta2, double xi)
@@ -59,13 +97,19 @@ public:
     /// The operator is xi nu / (d + 2) [lap v + 2 grad div v]: on a compression mode it is
     /// 3 xi / (d + 2) times nu lap v, so the explicit step 0.125 h^2 / nu shrinks by that factor
     /// (3.7 in 2D with xi = 4.963; without it the Poiseuille test blows up).
-    static double stiffness(double clearyFactor, int dimensions) {
-        return 3.0 * clearyFactor / (dimensions + 2.0);
+    double explicitStepLimit(double h) const { return explicitViscousStep(h, nu_, stiffness_); }
+
+    std::string describe() const {
+        return std::string(name) + " (nu = " + core::formatNumber(nu_) + " m^2/s, clearyFactor " +
+               core::formatNumber(xi_) + ")";
     }
 
 private:
     double coefficient_;
     double eta2_;
+    double nu_ = 0.0;        ///< kinematic viscosity [m^2/s]
+    double xi_ = 0.0;        ///< clearyFactor
+    double stiffness_ = 1.0; ///< 3 xi / (d + 2)
 };
 
 } // namespace sluice::models

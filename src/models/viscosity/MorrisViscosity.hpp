@@ -9,7 +9,7 @@
 // their no-slip velocity (the wall treatment's viscousVelocity). The lattice sum reproduces
 // nu lap v to about 4 % at h/dx = 1.3 (formulation §2.9).
 //
-// With latticeCorrection: true the solvers divide mu by latticeMoment, the operator's second
+// With latticeCorrection: true, mu is divided by latticeMoment, the operator's second
 // moment on the square lattice of the case, -sum_b dx^d x_b^2 F(r_b) r_b^2 / (r_b^2 + eta^2)
 // (1 for the exact Laplacian; grad W = F(r) r), as IISPH divides the density by the lattice
 // kernel sum. Wendland C2: 0.9918 at h/dx 1.5 with eta^2 = 0.01 dx^2, 0.9973 with 1e-4 dx^2,
@@ -28,15 +28,35 @@
 // Reference: J.P. Morris, P.J. Fox, Y. Zhu (1997), Modeling low Reynolds number incompressible
 // flows using SPH, J. Comput. Phys. 136:214-226.
 
+#include "core/Dictionary.hpp"
+#include "core/Strings.hpp"
 #include "kernels/LatticeSum.hpp"
+#include "models/viscosity/ViscosityContext.hpp"
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace sluice::models {
 
 class MorrisViscosity {
 public:
     static constexpr const char* name = "morris";
+    static constexpr bool linear = true; ///< in v_ab: the implicit solve can take it
+    static std::vector<std::string> keys() { return {"latticeCorrection"}; }
+
+    template <int Dim, class Kernel>
+    static MorrisViscosity fromDict(const core::Dictionary& d, const ViscosityContext& c,
+                                    const Kernel& W) {
+        MorrisViscosity model(c.mu, c.eta2, 0.0);
+        model.nu_ = c.nu;
+        if (d.getOr<bool>("latticeCorrection", false)) {
+            model.moment_ = latticeMoment<Dim>(W, c.dx, c.eta2);
+            model.twoMu_ /= model.moment_;
+            model.nu_ /= model.moment_;
+        }
+        return model;
+    }
 
     /// The second moment of the pair term on the lattice of spacing dx (see above) [-].
     template <int Dim, class Kernel>
@@ -76,13 +96,21 @@ public:
         return c * Mat::Identity();
     }
 
-    /// How much stiffer than nu lap v the operator is: the explicit step is
-    /// 0.125 h^2 / (nu * stiffness) (Morris et al. 1997 give 0.125 h^2 / nu).
-    static double stiffness(double /*clearyFactor*/, int /*dimensions*/) { return 1.0; }
+    /// The operator is nu lap v itself: stiffness 1 in explicitViscousStep.
+    double explicitStepLimit(double h) const { return explicitViscousStep(h, nu_, 1.0); }
+
+    std::string describe() const {
+        return std::string(name) + " (nu = " + core::formatNumber(nu_) + " m^2/s" +
+               (moment_ != 1.0 ? ", lattice correction: mu / " + core::formatNumber(moment_)
+                               : std::string()) +
+               ")";
+    }
 
 private:
     double twoMu_;
     double eta2_;
+    double nu_ = 0.0;     ///< kinematic viscosity, corrected [m^2/s]
+    double moment_ = 1.0; ///< latticeMoment with latticeCorrection, else 1
 };
 
 } // namespace sluice::models

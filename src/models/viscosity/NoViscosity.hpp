@@ -6,11 +6,26 @@
 //   viscosity:
 //     model: none
 
+#include "core/Dictionary.hpp"
+#include "models/viscosity/ViscosityContext.hpp"
+
+#include <limits>
+#include <string>
+#include <vector>
+
 namespace sluice::models {
 
 class NoViscosity {
 public:
     static constexpr const char* name = "none";
+    static constexpr bool linear = true; ///< (trivially) solvable implicitly
+    static std::vector<std::string> keys() { return {}; }
+    template <int Dim, class Kernel>
+    static NoViscosity fromDict(const core::Dictionary&, const ViscosityContext&, const Kernel&) {
+        return {};
+    }
+
+    NoViscosity() = default;
     NoViscosity(double, double, double) {}
     template <class Vec>
     Vec pair(double, double, double, const Vec&, double, const Vec&, const Vec&) const {
@@ -25,7 +40,8 @@ public:
     static Mat block(double, const Vec&) {
         return Mat::Zero();
     }
-    static double stiffness(double, int) { return 0.0; }
+    double explicitStepLimit(double /*h*/) const { return std::numeric_limits<double>::max(); }
+    std::string describe() const { return name; }
 };
 
 } // namespace sluice::models

@@ -11,19 +11,40 @@ namespace sluice::solvers {
 
 namespace fs = std::filesystem;
 
-void failAtKey(const std::string& file, const std::string& section, const std::string& key,
+void failAtKey(const io::SphDict& sph, const std::string& section, const std::string& key,
                const std::string& message) {
-    const auto dict = core::Dictionary::fromFile(file);
-    dict.subDictOrEmpty(section).failWith(key, message);
+    sph.section(section).failWith(key, message);
+}
+
+void warnUnusedSections(const io::SphDict& sph, const std::vector<std::string>& sections,
+                        const std::string& solver) {
+    if (!sph.dictionary) {
+        return;
+    }
+    for (const auto& section : sections) {
+        if (sph.dictionary->has(section)) {
+            core::warning(sph.file + ":" + std::to_string(sph.dictionary->line(section)) +
+                          ": key '" + section + "' is ignored: " + solver + " does not use it");
+        }
+    }
+}
+
+fs::path startFile(const fs::path& caseDir, const io::SphDict& sph) {
+    if (sph.time.startFrom == "latestTime") {
+        if (const auto latest = core::latestTime(caseDir)) {
+            return latest->path / "particles.vtp";
+        }
+    }
+    return caseDir / "0" / "particles.vtp";
 }
 
 io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
     const fs::path file = caseDir / "system" / "sphDict";
     io::SphDict sph = io::readSphDict(file);
     if (sph.solver != solver) {
-        const auto dict = core::Dictionary::fromFile(file);
-        dict.failWith("solver", "this case is for the " + sph.solver + " solver; run " +
-                                    sph.solver + "Solver on it (or set solver: " + solver + ")");
+        sph.dictionary->failWith("solver", "this case is for the " + sph.solver + " solver; run " +
+                                               sph.solver +
+                                               "Solver on it (or set solver: " + solver + ")");
     }
     return sph;
 }
@@ -35,12 +56,7 @@ CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
     c.sph = sph;
     c.fluid = io::readFluidProperties(caseDir / "constant" / "fluidProperties", sph.dimensions);
 
-    c.startFile = caseDir / "0" / "particles.vtp";
-    if (sph.time.startFrom == "latestTime") {
-        if (const auto latest = core::latestTime(caseDir)) {
-            c.startFile = latest->path / "particles.vtp";
-        }
-    }
+    c.startFile = startFile(caseDir, sph);
     c.start = io::readParticleFile<Dim>(c.startFile);
     c.restarted = c.start.time > 0.0;
     if (c.start.time >= sph.time.endTime) {

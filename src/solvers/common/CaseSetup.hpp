@@ -7,16 +7,18 @@
 #include "io/FluidProperties.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/SphDict.hpp"
+#include "models/viscosity/ViscosityModels.hpp"
 #include "particles/NeighbourSearch.hpp"
 
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sluice::solvers {
 
-/// An InputError at `section.key` of a dictionary file, with the key's line.
-[[noreturn]] void failAtKey(const std::string& file, const std::string& section,
+/// An InputError at `section.key` of system/sphDict, with the key's line (kept since reading).
+[[noreturn]] void failAtKey(const io::SphDict& sph, const std::string& section,
                             const std::string& key, const std::string& message);
 
 /// The periodic domain of system/sphDict's `domain`, if it has one.
@@ -34,6 +36,15 @@ std::optional<particles::PeriodicDomain<Dim>> periodicDomain(const io::SphDict& 
     return d;
 }
 
+/// A warning for each of `sections` that system/sphDict has and `solver` does not read
+/// ("system/sphDict:12: key 'equationOfState' is ignored: iisph does not use it").
+void warnUnusedSections(const io::SphDict& sph, const std::vector<std::string>& sections,
+                        const std::string& solver);
+
+/// The particle file a run starts from: 0/particles.vtp, or with startFrom: latestTime that of
+/// the newest time directory.
+std::filesystem::path startFile(const std::filesystem::path& caseDir, const io::SphDict& sph);
+
 /// Reads system/sphDict and refuses a case written for another solver.
 io::SphDict readSolverDict(const std::filesystem::path& caseDir, const std::string& solver);
 
@@ -48,7 +59,23 @@ struct CaseData {
     double soundSpeed = 0.0;      ///< c0 [m/s]
     std::string soundSpeedReason; ///< for the log
     bool restarted = false;       ///< started from a time directory other than 0/ at t = 0
+    bool checkOnly = false;       ///< checkCase: set up and check, write nothing
 };
+
+/// The viscosity model of the case (models/viscosity/ViscosityModels.hpp), for a solver whose
+/// kernel is W.
+template <int Dim, class Kernel>
+models::ViscosityModel createViscosity(const CaseData<Dim>& data, const Kernel& W) {
+    models::ViscosityContext c;
+    c.mu = data.fluid.dynamicViscosity();
+    c.nu = data.fluid.kinematicViscosity;
+    c.rho0 = data.fluid.density;
+    c.dx = data.particleSpacing;
+    c.eta2 = data.sph.viscosity.minimumDistanceFactor * c.dx * c.dx;
+    c.h = W.h();
+    c.soundSpeed = data.soundSpeed;
+    return models::createViscosity<Dim>(data.sph.section("viscosity"), c, W);
+}
 
 template <int Dim>
 CaseData<Dim> loadCase(const std::filesystem::path& caseDir, const io::SphDict& sph);

@@ -37,8 +37,10 @@
 //     solution: implicit
 //     implicit: {tolerance: 1.0e-6, maxIterations: 200}
 
+#include "core/Strings.hpp"
 #include "io/ParticleFile.hpp"
 #include "io/SphDict.hpp"
+#include "models/viscosity/ViscosityModels.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -287,6 +289,38 @@ ImplicitViscosity<Dim>::solve(particles::ParticleSet<Dim>& set,
         change_[a] = isFluid(a) ? Vec((set.velocity[a] - scratch_[a]) / dt) : Vec::Zero();
     }
     return result;
+}
+
+/// A warning in the step's report when the implicit viscous solve stopped unconverged.
+template <class Result, class Report>
+void addViscousSolveWarning(const Result& solve, Report& report) {
+    if (!solve.converged) {
+        report.warnings.push_back(
+            {"viscous solve not converged",
+             "the implicit viscous solve stopped after " + std::to_string(solve.iterations) +
+                 " iterations (viscosity.implicit.maxIterations) at relative residual " +
+                 core::formatNumber(solve.residual)});
+    }
+}
+
+/// The implicit viscous step with the case's model. A model that is not linear never comes
+/// here: models::createViscosity refuses solution: implicit with it.
+template <int Dim, class Kernel>
+typename ImplicitViscosity<Dim>::Result
+solveImplicitly(ImplicitViscosity<Dim>& implicit, const models::ViscosityModel& model,
+                particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
+                const Kernel& W, typename ImplicitViscosity<Dim>::WallVelocity walls,
+                const std::vector<Eigen::Matrix<double, Dim, 1>>& wallVelocity, double dt) {
+    return models::withViscosity(
+        model, [&](const auto& viscosity) -> typename ImplicitViscosity<Dim>::Result {
+            using Model = std::decay_t<decltype(viscosity)>;
+            if constexpr (Model::linear) {
+                return implicit.solve(set, search, W, viscosity, walls, wallVelocity, dt);
+            } else {
+                throw std::logic_error(std::string("viscosity model ") + Model::name +
+                                       " cannot be solved implicitly");
+            }
+        });
 }
 
 } // namespace sluice::solvers

@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
 
 namespace sluice::solvers {
 
@@ -43,6 +44,8 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
     };
     long steps = 0;
     double dtSum = 0.0;
+    std::map<std::string, long> warnings; ///< StepWarning kind -> steps that had it
+    constexpr long printedWarnings = 3;   ///< of each kind; the rest are counted
 
     log << "Starting time loop at t = " << core::formatNumber(startTime)
         << " s to endTime = " << core::formatNumber(settings.endTime) << " s\n";
@@ -91,6 +94,16 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
         }
 
         const StepReport r = solver.report();
+        for (const auto& w : r.warnings) {
+            const long count = ++warnings[w.kind];
+            if (count <= printedWarnings) {
+                log << "Warning: t = " << core::formatNumber(newTime) << " s: " << w.message
+                    << (count == printedWarnings
+                            ? " (further '" + w.kind + "' warnings are counted in the summary)"
+                            : std::string())
+                    << "\n";
+            }
+        }
         if (settings.logEveryStep) {
             log << "Time = " << core::formatNumber(newTime) << "  deltaT = " << format("%.3g", dt)
                 << "  particles = " << solver.particleCount()
@@ -131,6 +144,9 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
                                            static_cast<double>(steps) / wall
                                      : 0.0)
         << " fluid particle-steps/s\n";
+    for (const auto& [kind, count] : warnings) {
+        log << "Warning: " << kind << " in " << count << " of the " << steps << " steps\n";
+    }
     log.flush();
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);

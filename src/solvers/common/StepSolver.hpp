@@ -3,11 +3,21 @@
 // its stable time step; the loop decides when to step, write, report and stop. One virtual
 // call per step, never per particle.
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sluice::solvers {
+
+/// Something a step did that the user should know of: an iterative solve that stopped before
+/// its tolerance, a Mach number above 0.1. The run loop prints the first few of each kind and
+/// counts them all in the end summary.
+struct StepWarning {
+    std::string kind;    ///< "pressure solve not converged", ...
+    std::string message; ///< the details of this step
+};
 
 /// What a step's log line shows.
 struct StepReport {
@@ -15,7 +25,21 @@ struct StepReport {
     double meanDensityError = 0.0; ///< mean |rho / rho0 - 1| over the fluid [-]
     double maxDensityError = 0.0;  ///< largest |rho / rho0 - 1| [-]
     std::string extra;             ///< solver-specific fields (iterations, ...)
+    std::vector<StepWarning> warnings;
 };
+
+/// One bound on the time step, for the log and checkCase: its name and value [s].
+struct TimeStepCriterion {
+    std::string name;  ///< "acoustic", "force", "viscous", "velocity", "maxDeltaT"
+    double value;      ///< [s]; std::numeric_limits<double>::max() where it does not bind
+    std::string words; ///< what it is, e.g. "courantNumber h / (c0 + h max viscous rate)"
+};
+
+/// The criterion that gives the smallest step.
+inline const TimeStepCriterion& limitingCriterion(const std::vector<TimeStepCriterion>& c) {
+    return *std::min_element(c.begin(), c.end(),
+                             [](const auto& a, const auto& b) { return a.value < b.value; });
+}
 
 class StepSolver {
 public:
@@ -24,8 +48,13 @@ public:
     virtual double time() const = 0;
     virtual std::size_t particleCount() const = 0;
     virtual std::size_t fluidParticleCount() const = 0;
+    /// dx of the case [m]
+    virtual double particleSpacing() const = 0;
     /// The largest stable step from the current state [s] (courantNumber, maxDeltaT applied).
     virtual double stableTimeStep() const = 0;
+    /// The bounds on the step from the current state (stableTimeStep is the smallest, unless
+    /// fixedDeltaT or ARKODE's error control sets it).
+    virtual std::vector<TimeStepCriterion> timeStepCriteria() const = 0;
     /// One step of size dt; afterwards time() is exactly `newTime` (which is time() + dt up to
     /// round-off, so that write times are hit exactly).
     virtual void advance(double dt, double newTime) = 0;

@@ -1,7 +1,8 @@
 #pragma once
 // The function objects of a case (postprocessing/FunctionObjects.hpp), with what they use of a
-// solver: its kernel, the fluid's constants and the viscosity model. Nothing when
-// system/sphDict lists no `functions:` (or the case has no sphDict file, as in benchmarks).
+// solver: its kernel, the fluid's constants and the solver's own viscosity model. Nothing when
+// system/sphDict lists no `functions:` (or the case has no sphDict file, as in benchmarks);
+// with checkOnly (checkCase) the objects are built and checked, and write nothing.
 
 #include "io/FluidProperties.hpp"
 #include "postprocessing/FunctionObjects.hpp"
@@ -14,8 +15,9 @@ namespace sluice::solvers {
 template <int Dim, class Kernel>
 std::unique_ptr<postprocessing::FunctionObjects<Dim>>
 createFunctionObjects(const CaseData<Dim>& data, const Kernel& W,
-                      const std::optional<particles::PeriodicDomain<Dim>>& domain) {
-    if (data.sph.file.empty()) {
+                      const std::optional<particles::PeriodicDomain<Dim>>& domain,
+                      const models::ViscosityModel& viscosity) {
+    if (!data.sph.dictionary) {
         return nullptr;
     }
     postprocessing::Physics<Dim> p;
@@ -25,15 +27,15 @@ createFunctionObjects(const CaseData<Dim>& data, const Kernel& W,
     p.dx = data.particleSpacing;
     p.rho0 = data.fluid.density;
     p.gravity = data.fluid.gravity.template head<Dim>();
-    p.viscosityModel = data.sph.viscosity.model;
-    p.mu = data.fluid.dynamicViscosity();
-    p.eta2 = data.sph.viscosity.minimumDistanceFactor * data.particleSpacing * data.particleSpacing;
-    p.clearyFactor = data.sph.viscosity.clearyFactor.value_or(io::defaultClearyFactor(Dim));
+    p.viscosity = viscosity;
     auto functions = std::make_unique<postprocessing::FunctionObjects<Dim>>(
-        data.caseDir, data.sph.file, data.start.time, data.restarted, data.start.extras.regions,
-        std::move(p), domain);
+        data.sph.section("functions"), data.start.time, data.start.extras.regions, std::move(p),
+        domain);
     if (functions->empty()) {
         return nullptr;
+    }
+    if (!data.checkOnly) {
+        functions->open(data.caseDir, data.start.time, data.restarted);
     }
     return functions;
 }

@@ -23,13 +23,18 @@ std::unique_ptr<StepSolver> createSolver(CaseData<Dim> data, std::ostream& log) 
         });
 }
 
+/// @param checkOnly  set up and check the case without writing anything (checkCase)
 template <template <int, class> class Solver>
 std::unique_ptr<StepSolver> createSolver(const std::filesystem::path& caseDir,
-                                         const io::SphDict& sph, std::ostream& log) {
-    if (sph.dimensions == 2) {
-        return createSolver<Solver, 2>(loadCase<2>(caseDir, sph), log);
-    }
-    return createSolver<Solver, 3>(loadCase<3>(caseDir, sph), log);
+                                         const io::SphDict& sph, std::ostream& log,
+                                         bool checkOnly) {
+    const auto withDimension = [&]<int Dim>() {
+        auto data = loadCase<Dim>(caseDir, sph);
+        data.checkOnly = checkOnly;
+        return createSolver<Solver, Dim>(std::move(data), log);
+    };
+    return sph.dimensions == 2 ? withDimension.template operator()<2>()
+                               : withDimension.template operator()<3>();
 }
 
 } // namespace sluice::solvers

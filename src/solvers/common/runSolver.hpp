@@ -14,7 +14,8 @@
 namespace sluice::solvers {
 
 using SolverFactory = std::function<std::unique_ptr<StepSolver>(
-    const std::filesystem::path& caseDir, const io::SphDict& sph, std::ostream& log)>;
+    const std::filesystem::path& caseDir, const io::SphDict& sph, std::ostream& log,
+    bool checkOnly)>;
 
 /// Runs the case with the solver named `solver` ("wcsph"); returns the exit status.
 int runSolver(const std::filesystem::path& caseDir, const std::string& solver,

@@ -29,32 +29,27 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph))
     , domain_(solvers::periodicDomain<Dim>(data.sph))
     , allowed_(solvers::allowedBox(set_, W_.supportRadius(), domain_))
-    , viscosityModel_(data.sph.viscosity.model)
+    , viscosity_(solvers::createViscosity(data, W_))
     , gravity_(data.fluid.gravity.template head<Dim>())
     , rho0_(data.fluid.density)
     , dx_(data.particleSpacing)
     , h_(W_.h())
-    , mu_(data.fluid.dynamicViscosity())
-    , nu_(data.fluid.kinematicViscosity)
-    , eta2_(data.sph.viscosity.minimumDistanceFactor * data.particleSpacing * data.particleSpacing)
-    , clearyFactor_(data.sph.viscosity.clearyFactor.value_or(io::defaultClearyFactor(Dim)))
     , courant_(data.sph.time.courantNumber)
     , maxDeltaT_(data.sph.time.maxDeltaT)
     , fixedDeltaT_(data.sph.time.fixedDeltaT)
-    , explicitViscosity_(data.sph.viscosity.model != "none" &&
-                         data.fluid.kinematicViscosity > 0.0 &&
-                         data.sph.viscosity.solution == "explicit")
     , time_(data.start.time)
     , regions_(data.start.extras.regions) {
     const auto& sph = data.sph;
     const auto& tc = sph.tensileCorrection;
     if (tc.stabilityNegativeFactor > 0.0 || tc.stabilityPositiveFactor > 0.0) {
-        solvers::failAtKey(sph.file, "tensileCorrection", "stabilityNegativeFactor",
+        solvers::failAtKey(sph, "tensileCorrection", "stabilityNegativeFactor",
                            "IISPH has no tensile correction (seed, Eq. 3-13); remove "
                            "tensileCorrection or set both factors to 0");
     }
+    solvers::warnUnusedSections(sph, {"equationOfState", "densityDiffusion", "tensileCorrection"},
+                                "iisph");
     if (sph.integrator.type == "arkode") {
-        solvers::failAtKey(sph.file, "integrator", "type",
+        solvers::failAtKey(sph, "integrator", "type",
                            "IISPH cannot use arkode: its pressure solve is a projection inside "
                            "the step, not a right-hand side an ODE integrator can call; use "
                            "symplecticEuler");
@@ -88,7 +83,7 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
             return static_cast<particles::Kind>(k) != particles::Kind::fluid;
         });
         if (!periodic || walls) {
-            solvers::failAtKey(sph.file, "pressureSolver", "freeSurface",
+            solvers::failAtKey(sph, "pressureSolver", "freeSurface",
                                std::string("freeSurface: false needs a domain periodic in every "
                                            "direction and no wall particles (found ") +
                                    (periodic ? "wall particles"
@@ -109,9 +104,10 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
                    "(tutorials/iisph/taylorGreen2D has the settings)\n";
         }
     }
-    viscousStiffness_ = viscosityModel_ == "cleary"
-                            ? models::ClearyViscosity::stiffness(clearyFactor_, Dim)
-                            : models::MorrisViscosity::stiffness(clearyFactor_, Dim);
+    viscousStepLimit_ = implicitViscosity_ ? std::numeric_limits<double>::max()
+                                           : models::withViscosity(viscosity_, [&](const auto& v) {
+                                                 return v.explicitStepLimit(h_);
+                                             });
 
     const std::size_t n = set_.size();
     fields_.resize(n);
@@ -132,12 +128,6 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     }
     sigma_ = latticeKernelSum() * std::pow(dx_, Dim);
 
-    if (data.sph.viscosity.latticeCorrection) {
-        const double moment = models::MorrisViscosity::latticeMoment<Dim>(W_, dx_, eta2_);
-        mu_ /= moment;
-        log << "Morris lattice correction: mu divided by the lattice's second moment "
-            << core::formatNumber(moment) << "\n";
-    }
     log << "IISPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
         << " wall particles (" << wallType << " walls), dx = " << core::formatNumber(dx_) << " m\n"
         << "  particle mass rho0 dx^d = " << core::formatNumber(mass)
@@ -154,8 +144,9 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
                       core::formatNumber(pressureSettings_.maxDensityError) + ", iterations " +
                       std::to_string(pressureSettings_.minIterations) + " to " +
                       std::to_string(pressureSettings_.maxIterations) + "\n")
-        << "  viscosity " << viscosityModel_ << " (nu = " << core::formatNumber(nu_) << " m^2/s, "
-        << sph.viscosity.solution << "), time step " << core::formatNumber(courant_)
+        << "  viscosity "
+        << models::withViscosity(viscosity_, [](const auto& v) { return v.describe(); }) << ", "
+        << sph.viscosity.solution << ", time step " << core::formatNumber(courant_)
         << " h / max|v|, at most " << core::formatNumber(maxDeltaT_) << " s\n";
     if (data.restarted) {
         log << "  restarted from " << data.startFile.string()
@@ -163,7 +154,7 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     }
     motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
                                                   data.start.extras.regions);
-    functions_ = solvers::createFunctionObjects(data, W_, domain_);
+    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
     if (functions_ && !data.restarted) {
         functions_->execute(time_, set_, true); // the start time's row
     }
@@ -176,10 +167,7 @@ double IisphSolver<Dim, Kernel>::latticeKernelSum() const {
 }
 
 template <int Dim, class Kernel>
-double IisphSolver<Dim, Kernel>::stableTimeStep() const {
-    if (fixedDeltaT_) {
-        return *fixedDeltaT_;
-    }
+std::vector<solvers::TimeStepCriterion> IisphSolver<Dim, Kernel>::timeStepCriteria() const {
     double maxSpeed2 = 0.0;
     const auto n = static_cast<std::ptrdiff_t>(set_.size());
 #pragma omp parallel for schedule(static) reduction(max : maxSpeed2)
@@ -188,15 +176,20 @@ double IisphSolver<Dim, Kernel>::stableTimeStep() const {
             maxSpeed2 = std::max(maxSpeed2, set_.velocity[i].squaredNorm());
         }
     }
-    // Decisions table: the velocity CFL, the explicit-viscous limit, maxDeltaT.
-    double dt = maxDeltaT_;
-    if (maxSpeed2 > 0.0) {
-        dt = std::min(dt, courant_ * h_ / std::sqrt(maxSpeed2));
+    // doc/theory.md §8.5: the velocity CFL, the explicit-viscous limit, maxDeltaT.
+    const double velocity =
+        maxSpeed2 > 0.0 ? courant_ * h_ / std::sqrt(maxSpeed2) : std::numeric_limits<double>::max();
+    return {{"velocity", velocity, "courantNumber h / max|v|"},
+            {"viscous", viscousStepLimit_, "0.125 h^2 / (nu stiffness) of explicit viscosity"},
+            {"maxDeltaT", maxDeltaT_, "time.maxDeltaT"}};
+}
+
+template <int Dim, class Kernel>
+double IisphSolver<Dim, Kernel>::stableTimeStep() const {
+    if (fixedDeltaT_) {
+        return *fixedDeltaT_;
     }
-    if (explicitViscosity_) {
-        dt = std::min(dt, 0.125 * h_ * h_ / (nu_ * viscousStiffness_));
-    }
-    return dt;
+    return solvers::limitingCriterion(timeStepCriteria()).value;
 }
 
 template <int Dim, class Kernel>
@@ -245,8 +238,8 @@ void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
     const solvers::StageTimer timer(stageTimes_.advection);
     // Implicit viscosity is not a force of this stage: solveViscosity applies it. The walls'
     // no-slip velocity is formed here either way.
-    const std::string model = implicitViscosity_ ? models::NoViscosity::name : viscosityModel_;
-    models::withViscosityModel(model, mu_, eta2_, clearyFactor_, [&](const auto& viscosity) {
+    static const models::ViscosityModel none = models::NoViscosity{};
+    models::withViscosity(implicitViscosity_ ? none : viscosity_, [&](const auto& viscosity) {
         iisph::nonPressureAcceleration(set_, search_, pairKernels_, walls_, viscosity, gravity_,
                                        viscousVelocity_, fields_.nonPressureAcceleration);
     });
@@ -312,12 +305,9 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::solveViscosity(double dt) {
     const solvers::StageTimer timer(stageTimes_.viscosity);
     // Eq. 3-22 after the pressure update; the Adami walls mirror the solution inside the solve.
-    lastViscousSolve_ = models::withViscosityModel(
-        viscosityModel_, mu_, eta2_, clearyFactor_, [&](const auto& viscosity) {
-            return implicitViscosity_->solve(
-                set_, search_, W_, viscosity,
-                solvers::ImplicitViscosity<Dim>::WallVelocity::mirrored, viscousVelocity_, dt);
-        });
+    lastViscousSolve_ = solvers::solveImplicitly(
+        *implicitViscosity_, viscosity_, set_, search_, W_,
+        solvers::ImplicitViscosity<Dim>::WallVelocity::mirrored, viscousVelocity_, dt);
 }
 
 template <int Dim, class Kernel>
@@ -327,10 +317,18 @@ solvers::StepReport IisphSolver<Dim, Kernel>::report() const {
     std::snprintf(extra, sizeof extra, "  pressureIterations = %d  solverDensityError = %.2g %%",
                   lastSolve_.iterations, 100.0 * lastSolve_.densityError);
     r.extra = extra;
+    if (!lastSolve_.converged) {
+        r.warnings.push_back({"pressure solve not converged",
+                              "the pressure solve stopped after " +
+                                  std::to_string(lastSolve_.iterations) +
+                                  " iterations (pressureSolver.maxIterations) at density error " +
+                                  core::formatNumber(100.0 * lastSolve_.densityError) + " %"});
+    }
     if (implicitViscosity_) {
         std::snprintf(extra, sizeof extra, "  viscousIterations = %d  viscousResidual = %.2g",
                       lastViscousSolve_.iterations, lastViscousSolve_.residual);
         r.extra += extra;
+        solvers::addViscousSolveWarning(lastViscousSolve_, r);
     }
     return r;
 }
@@ -367,8 +365,9 @@ void IisphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
 }
 
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,
-                                                       const io::SphDict& sph, std::ostream& log) {
-    return solvers::createSolver<IisphSolver>(caseDir, sph, log);
+                                                       const io::SphDict& sph, std::ostream& log,
+                                                       bool checkOnly) {
+    return solvers::createSolver<IisphSolver>(caseDir, sph, log, checkOnly);
 }
 
 // The kernels that tests and benchmarks construct this class with directly; createSolver above

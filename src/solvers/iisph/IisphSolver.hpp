@@ -53,7 +53,9 @@ public:
     double time() const override { return time_; }
     std::size_t particleCount() const override { return set_.size(); }
     std::size_t fluidParticleCount() const override { return fluidCount_; }
+    double particleSpacing() const override { return dx_; }
     double stableTimeStep() const override;
+    std::vector<solvers::TimeStepCriterion> timeStepCriteria() const override;
     void advance(double dt, double newTime) override;
     solvers::StepReport report() const override;
     void write(const std::filesystem::path& caseDir) const override;
@@ -110,21 +112,16 @@ private:
     PressureSolveSettings pressureSettings_;
     PressureSolveResult lastSolve_;
     std::optional<PressureProjection<Dim>> projection_; ///< pressureSolver.freeSurface: false
-    std::string viscosityModel_;
+    models::ViscosityModel viscosity_;                  ///< viscosity.model with its own keys
     Vec gravity_;
     double rho0_;
     double dx_;
     double h_;
-    double mu_;
-    double nu_;
-    double eta2_;
-    double clearyFactor_;
-    double viscousStiffness_ = 1.0;
-    double sigma_ = 1.0; ///< dx^d sum_lattice W (computeDensity.hpp)
+    double viscousStepLimit_; ///< the explicit viscous terms' stable step [s]
+    double sigma_ = 1.0;      ///< dx^d sum_lattice W (computeDensity.hpp)
     double courant_;
     double maxDeltaT_;
     std::optional<double> fixedDeltaT_;
-    bool explicitViscosity_;
     double time_ = 0.0;
     std::vector<io::RegionRange> regions_; ///< particleGen's regions, written with every state
     std::unique_ptr<postprocessing::FunctionObjects<Dim>> functions_; ///< system/sphDict functions
@@ -140,6 +137,7 @@ private:
 
 /// Builds the IISPH solver for a case: dimension and kernel from system/sphDict.
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const std::filesystem::path& caseDir,
-                                                       const io::SphDict& sph, std::ostream& log);
+                                                       const io::SphDict& sph, std::ostream& log,
+                                                       bool checkOnly = false);
 
 } // namespace sluice::iisph

@@ -51,6 +51,7 @@ struct PressureSolveResult {
     int iterations = 0;
     double densityError = 0.0; ///< mean relative density error of the last sweep [-]
     double relaxation = 0.0;   ///< the relaxation the sweeps ended with
+    bool converged = true;     ///< reached its stopping test before maxIterations
 };
 
 template <int Dim>
@@ -113,6 +114,7 @@ PressureSolveResult pressureSolve(particles::ParticleSet<Dim>& set,
             break;
         }
     }
+    result.converged = result.densityError <= s.maxDensityError;
     result.relaxation = omega;
     return result;
 }

@@ -119,6 +119,7 @@ public:
                 gmres_.solve(set.pressure, source_, L, diagonal, relativeTolerance_ * sourceNorm);
             result.iterations = g.iterations;
             result.densityError = g.residual / (rho0 * std::sqrt(static_cast<double>(n)));
+            result.converged = g.converged;
         }
         const double meanPressure =
             core::orderedSum(n, [&](std::ptrdiff_t i) { return set.pressure[i]; }) /

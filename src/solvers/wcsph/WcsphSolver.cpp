@@ -34,35 +34,30 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
                data.sph.tensileCorrection.stabilityNegativeFactor, W_.W(data.particleSpacing))
     , scheme_(data.sph.integrator.type == "symplecticEuler" ? integration::Scheme::symplecticEuler
                                                             : integration::Scheme::leapfrog)
-    , viscosityModel_(data.sph.viscosity.model)
+    , viscosity_(solvers::createViscosity(data, W_))
     , diffusionModel_(data.sph.densityDiffusion.model)
     , gravity_(data.fluid.gravity.template head<Dim>())
     , allowed_(solvers::allowedBox(set_, W_.supportRadius(), domain_))
     , dx_(data.particleSpacing)
     , h_(W_.h())
-    , mu_(data.fluid.dynamicViscosity())
-    , nu_(data.fluid.kinematicViscosity)
     , eta2_(data.sph.viscosity.minimumDistanceFactor * data.particleSpacing * data.particleSpacing)
-    , clearyFactor_(data.sph.viscosity.clearyFactor.value_or(io::defaultClearyFactor(Dim)))
     , delta_(data.sph.densityDiffusion.delta)
     , courant_(data.sph.time.courantNumber)
     , maxDeltaT_(data.sph.time.maxDeltaT)
     , fixedDeltaT_(data.sph.time.fixedDeltaT)
-    , explicitViscosity_(data.sph.viscosity.model != "none" &&
-                         data.fluid.kinematicViscosity > 0.0 &&
-                         data.sph.viscosity.solution == "explicit")
     , time_(data.start.time)
     , regions_(data.start.extras.regions) {
     const auto& sph = data.sph;
+    solvers::warnUnusedSections(sph, {"pressureSolver"}, "wcsph");
     if (sph.integrator.type == "arkode" && sph.viscosity.solution == "implicit") {
-        solvers::failAtKey(sph.file, "viscosity", "solution",
+        solvers::failAtKey(sph, "viscosity", "solution",
                            "implicit viscosity cannot be combined with integrator arkode: an "
                            "explicit Runge-Kutta table needs the viscous force in its right-hand "
                            "side; use solution: explicit, or integrator leapfrog");
     }
     if (sph.particleShifting.model == "sun") {
         if (sph.integrator.type == "arkode") {
-            solvers::failAtKey(sph.file, "particleShifting", "model",
+            solvers::failAtKey(sph, "particleShifting", "model",
                                "particle shifting moves particles between steps, which ARKODE's "
                                "error control would count as error; use integrator leapfrog or "
                                "symplecticEuler with it");
@@ -80,8 +75,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
                 settings, set_.size(),
                 [this](double t, auto& y, auto& rates) { stageRates(t, y, rates); });
         } catch (const std::invalid_argument& e) {
-            const auto dict = core::Dictionary::fromFile(sph.file);
-            const auto arkode = dict.subDictOrEmpty("integrator").subDictOrEmpty("arkode");
+            const auto arkode = sph.section("integrator").subDictOrEmpty("arkode");
             const bool embedding = std::string(e.what()).find("embedded") != std::string::npos;
             arkode.failWith(embedding ? "adaptive" : "method", e.what());
         }
@@ -102,9 +96,10 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
                                                   data.start.extras.regions);
     mirroredWalls_ = wallType == "adami";
-    viscousStiffness_ = viscosityModel_ == "cleary"
-                            ? models::ClearyViscosity::stiffness(clearyFactor_, Dim)
-                            : models::MorrisViscosity::stiffness(clearyFactor_, Dim);
+    viscousStepLimit_ = implicitViscosity_ ? std::numeric_limits<double>::max()
+                                           : models::withViscosity(viscosity_, [&](const auto& v) {
+                                                 return v.explicitStepLimit(h_);
+                                             });
 
     const std::size_t n = set_.size();
     acceleration_.assign(n, Vec::Zero());
@@ -138,12 +133,6 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         computeAcceleration();
     }
 
-    if (data.sph.viscosity.latticeCorrection) {
-        const double moment = models::MorrisViscosity::latticeMoment<Dim>(W_, dx_, eta2_);
-        mu_ /= moment;
-        log << "Morris lattice correction: mu divided by the lattice's second moment "
-            << core::formatNumber(moment) << "\n";
-    }
     log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
         << " wall particles, dx = " << core::formatNumber(dx_) << " m\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
@@ -152,8 +141,9 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         << data.soundSpeedReason << ")\n"
         << "  equation of state: Tait, gamma = " << core::formatNumber(eos_.pressureDegree())
         << ", backgroundPressure = " << core::formatNumber(eos_.backgroundPressure()) << " Pa\n"
-        << "  viscosity " << viscosityModel_ << " (nu = " << core::formatNumber(nu_) << " m^2/s, "
-        << sph.viscosity.solution << "), density diffusion " << diffusionModel_
+        << "  viscosity "
+        << models::withViscosity(viscosity_, [](const auto& v) { return v.describe(); }) << ", "
+        << sph.viscosity.solution << ", density diffusion " << diffusionModel_
         << " (delta = " << core::formatNumber(delta_) << "), walls " << wallType
         << ", tensile correction " << (tensile_.enabled() ? "on" : "off") << ", integrator "
         << sph.integrator.type;
@@ -171,7 +161,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         log << "  restarted from " << data.startFile.string()
             << " at t = " << core::formatNumber(time_) << " s\n";
     }
-    functions_ = solvers::createFunctionObjects(data, W_, domain_);
+    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
     if (functions_ && !data.restarted) {
         functions_->execute(time_, set_, true); // the start time's row
     }
@@ -188,7 +178,7 @@ double WcsphSolver<Dim, Kernel>::stableTimeStep() const {
 }
 
 template <int Dim, class Kernel>
-double WcsphSolver<Dim, Kernel>::physicalStableStep() const {
+std::vector<solvers::TimeStepCriterion> WcsphSolver<Dim, Kernel>::timeStepCriteria() const {
     double maxAcceleration2 = 0.0;
     const auto n = static_cast<std::ptrdiff_t>(set_.size());
 #pragma omp parallel for schedule(static) reduction(max : maxAcceleration2)
@@ -197,16 +187,21 @@ double WcsphSolver<Dim, Kernel>::physicalStableStep() const {
             maxAcceleration2 = std::max(maxAcceleration2, acceleration_[i].squaredNorm());
         }
     }
-    // Decisions table: acoustic with the viscous rate, and the force criterion, times the
-    // Courant number; the explicit-viscous limit 0.125 h^2 / nu; maxDeltaT.
+    // doc/theory.md §8.5: acoustic with the viscous rate, and the force criterion, times the
+    // Courant number; the explicit-viscous limit of the model; maxDeltaT.
     const double acoustic = h_ / (eos_.soundSpeed() + h_ * maxViscousRate_);
     const double force = maxAcceleration2 > 0.0 ? std::sqrt(h_ / std::sqrt(maxAcceleration2))
                                                 : std::numeric_limits<double>::max();
-    double dt = courant_ * std::min(acoustic, force);
-    if (explicitViscosity_) {
-        dt = std::min(dt, 0.125 * h_ * h_ / (nu_ * viscousStiffness_));
-    }
-    dt = std::min(dt, maxDeltaT_);
+    return {{"acoustic", courant_ * acoustic,
+             "courantNumber h / (c0 + h max|v_ab . r_ab| / (r_ab^2 + eta^2))"},
+            {"force", courant_ * force, "courantNumber sqrt(h / max|a|)"},
+            {"viscous", viscousStepLimit_, "0.125 h^2 / (nu stiffness) of explicit viscosity"},
+            {"maxDeltaT", maxDeltaT_, "time.maxDeltaT"}};
+}
+
+template <int Dim, class Kernel>
+double WcsphSolver<Dim, Kernel>::physicalStableStep() const {
+    const double dt = solvers::limitingCriterion(timeStepCriteria()).value;
     if (fixedDeltaT_) {
         if (*fixedDeltaT_ > dt && !warnedFixedStep_) {
             warnedFixedStep_ = true;
@@ -425,10 +420,9 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
     }
     const AccelerationInputs<Dim> in{set_, search_, viscousVelocity_, pOverRho2_, tensileR_, eta2_};
     // Implicit viscosity is not part of the acceleration: solveViscosity applies it.
-    const std::string& model =
-        implicitViscosity_ ? std::string(models::NoViscosity::name) : viscosityModel_;
+    static const models::ViscosityModel none = models::NoViscosity{};
     maxViscousRate_ =
-        models::withViscosityModel(model, mu_, eta2_, clearyFactor_, [&](const auto& viscosity) {
+        models::withViscosity(implicitViscosity_ ? none : viscosity_, [&](const auto& viscosity) {
             return wcsph::computeAcceleration<Dim, Kernel>(in, W_, viscosity, tensile_, gravity_,
                                                            acceleration_);
         });
@@ -441,11 +435,8 @@ void WcsphSolver<Dim, Kernel>::solveViscosity(double dt) {
     // velocity updateWalls gave them (their own).
     using Walls = typename solvers::ImplicitViscosity<Dim>::WallVelocity;
     const Walls walls = mirroredWalls_ ? Walls::mirrored : Walls::fixed;
-    lastViscousSolve_ = models::withViscosityModel(
-        viscosityModel_, mu_, eta2_, clearyFactor_, [&](const auto& viscosity) {
-            return implicitViscosity_->solve(set_, search_, W_, viscosity, walls, viscousVelocity_,
-                                             dt);
-        });
+    lastViscousSolve_ = solvers::solveImplicitly(*implicitViscosity_, viscosity_, set_, search_, W_,
+                                                 walls, viscousVelocity_, dt);
 }
 
 template <int Dim, class Kernel>
@@ -456,6 +447,14 @@ solvers::StepReport WcsphSolver<Dim, Kernel>::report() const {
         std::snprintf(extra, sizeof extra, "  viscousIterations = %d  viscousResidual = %.2g",
                       lastViscousSolve_.iterations, lastViscousSolve_.residual);
         r.extra += extra;
+        solvers::addViscousSolveWarning(lastViscousSolve_, r);
+    }
+    if (const double mach = r.maxSpeed / eos_.soundSpeed(); mach > 0.1) {
+        r.warnings.push_back({"Mach number above 0.1",
+                              "max|v| " + core::formatNumber(r.maxSpeed) + " m/s is Mach " +
+                                  core::formatNumber(mach) + " of soundSpeed " +
+                                  core::formatNumber(eos_.soundSpeed()) +
+                                  " m/s: the density varies by more than 1 %; raise soundSpeed"});
     }
     if (arkode_ && arkode_->adaptive()) {
         std::snprintf(extra, sizeof extra,
@@ -523,8 +522,9 @@ void WcsphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
 }
 
 std::unique_ptr<solvers::StepSolver> createWcsphSolver(const fs::path& caseDir,
-                                                       const io::SphDict& sph, std::ostream& log) {
-    return solvers::createSolver<WcsphSolver>(caseDir, sph, log);
+                                                       const io::SphDict& sph, std::ostream& log,
+                                                       bool checkOnly) {
+    return solvers::createSolver<WcsphSolver>(caseDir, sph, log, checkOnly);
 }
 
 // The kernels that tests and benchmarks construct this class with directly; createSolver above

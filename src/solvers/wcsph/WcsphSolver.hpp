@@ -48,7 +48,9 @@ public:
     double time() const override { return time_; }
     std::size_t particleCount() const override { return set_.size(); }
     std::size_t fluidParticleCount() const override { return fluidCount_; }
+    double particleSpacing() const override { return dx_; }
     double stableTimeStep() const override;
+    std::vector<solvers::TimeStepCriterion> timeStepCriteria() const override;
     void advance(double dt, double newTime) override;
     solvers::StepReport report() const override;
     void write(const std::filesystem::path& caseDir) const override;
@@ -125,23 +127,19 @@ private:
     double arkodeNextStep_ = 0.0; ///< ARKODE's proposed step (adaptive), written for restarts
     bool mirroredWalls_ = false;  ///< Adami walls: no-slip by mirroring the fluid's velocity
     integration::Scheme scheme_;
-    std::string viscosityModel_;
+    models::ViscosityModel viscosity_; ///< viscosity.model with its own keys
     std::string diffusionModel_;
     Vec gravity_;
     solvers::AllowedBox<Dim> allowed_;
 
-    double dx_;   ///< [m]
-    double h_;    ///< [m]
-    double mu_;   ///< dynamic viscosity [Pa s]
-    double nu_;   ///< kinematic viscosity [m^2/s]
-    double eta2_; ///< [m^2]
-    double clearyFactor_;
-    double viscousStiffness_ = 1.0; ///< explicit-viscous step is 0.125 h^2 / (nu * this)
+    double dx_;               ///< [m]
+    double h_;                ///< [m]
+    double eta2_;             ///< [m^2]
+    double viscousStepLimit_; ///< the explicit viscous terms' stable step [s]
     double delta_;
     double courant_;
     double maxDeltaT_;
     std::optional<double> fixedDeltaT_;
-    bool explicitViscosity_;
     double time_ = 0.0;
     std::vector<io::RegionRange> regions_; ///< particleGen's regions, written with every state
     std::unique_ptr<postprocessing::FunctionObjects<Dim>> functions_; ///< system/sphDict functions
@@ -157,6 +155,7 @@ private:
 
 /// Builds the WCSPH solver for a case: dimension and kernel from system/sphDict.
 std::unique_ptr<solvers::StepSolver> createWcsphSolver(const std::filesystem::path& caseDir,
-                                                       const io::SphDict& sph, std::ostream& log);
+                                                       const io::SphDict& sph, std::ostream& log,
+                                                       bool checkOnly = false);
 
 } // namespace sluice::wcsph

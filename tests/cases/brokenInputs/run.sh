@@ -2,7 +2,9 @@
 # The broken-input corpus: each entry breaks one file of a small good case (base/) and runs an
 # application on it. Every entry must give exit status 1 (not a crash, not 0), one "Error:"
 # message naming the file, the line where the file has lines, and the expected words, and
-# must leave nothing written (no 0/ directory from a failed particleGen).
+# must leave nothing written (no 0/ directory from a failed particleGen). An entry for a solver
+# runs checkCase on the same case too, and an entry for checkCase the case's solver: both must
+# refuse it with the same message (checkCase is the solver's own set-up).
 set -uo pipefail
 here="$(cd "$(dirname "$(readlink -f "$0")")" && pwd)"
 work=$(mktemp -d)
@@ -49,6 +51,25 @@ broken() {
     if [ "$app" = wcsphSolver ] && [ -n "$(cd "$c" && ls -d [1-9]* 0.* 2>/dev/null)" ]; then
         why="$why; a failed wcsphSolver wrote a time directory"
     fi
+    local other=""
+    case "$app" in
+        checkCase) grep -q '^solver: iisph' "$c/system/sphDict" 2>/dev/null && other=iisphSolver || other=wcsphSolver ;;
+        wcsphSolver|iisphSolver)
+            # (a solver refusing another solver's case is about the application, not the case)
+            local dictSolver=wcsph
+            grep -q '^solver: iisph' "$c/system/sphDict" 2>/dev/null && dictSolver=iisph
+            [ "${dictSolver}Solver" = "$app" ] && other=checkCase ;;
+    esac
+    if [ -n "$other" ]; then
+        local o="$work/$name.$other"
+        rm -rf "$c/postProcessing"
+        cp -r "$c" "$o"
+        local otherStatus=0
+        (cd "$o" && "$other" > stdout 2> stderr) || otherStatus=$?
+        [ "$otherStatus" -eq 1 ] || why="$why; $other gave exit status $otherStatus, expected 1"
+        [ "$(grep 'Error:' "$o/stderr")" = "$(grep 'Error:' "$c/stderr")" ] ||
+            why="$why; $other's message differs: $(grep 'Error:' "$o/stderr")"
+    fi
     if [ -z "$why" ]; then
         passed=$((passed + 1))
         echo "ok   $name: $(grep 'Error:' "$c/stderr" | head -n 1)"
@@ -85,7 +106,7 @@ regions:
   - {name: water, box: {min: [0, 0], max: [0.1, 0.2]}}
 YAML
 
-broken unknownKernel checkCase system/sphDict 4 "cubicSpline, wendlandC2, quinticSpline" <<'YAML'
+broken unknownKernel checkCase system/sphDict 4 "cubicSpline, wendlandC2, quinticSpline, wendlandC4" <<'YAML'
 solver: wcsph
 dimensions: 2
 kernel:
@@ -273,7 +294,7 @@ solverDict() { # the base sphDict with the given lines appended
     printf 'solver: wcsph\ndimensions: 2\nkernel:\n  type: wendlandC2\n  smoothingLengthRatio: 1.3\ntime:\n  endTime: 0.001\n  writeInterval: 0.0005\n%s\n' "$1"
 }
 
-broken solverUnknownViscosity wcsphSolver system/sphDict 10 "expected one of morris, cleary, none, found 'laminar'" < <(solverDict "viscosity:
+broken solverUnknownViscosity wcsphSolver system/sphDict 10 "key 'viscosity.model': expected one of morris, cleary, none, found 'laminar'" < <(solverDict "viscosity:
   model: laminar")
 
 broken solverUnknownIntegrator wcsphSolver system/sphDict 10 "expected one of leapfrog, symplecticEuler, arkode" < <(solverDict "integrator:
@@ -360,10 +381,8 @@ broken iisphClosedWithWalls iisphSolver system/sphDict 10 "freeSurface: false ne
 broken iisphRelativeToleranceOutOfRange iisphSolver system/sphDict 10 "expected a number in (0, 1), found '2'" < <(iisphDict "pressureSolver:
   relativeTolerance: 2")
 
-broken latticeCorrectionNotMorris iisphSolver system/sphDict 11 "latticeCorrection is for model: morris (found model: cleary)" < <(iisphDict "viscosity:
-  model: cleary
-  latticeCorrection: true")
-
+# A key of another viscosity model (latticeCorrection with cleary) is a warning naming the
+# model that reads it (tests/unit/models/test_ViscosityModels.cpp), not an error.
 broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'" < <(solverDict "equationOfState:
   pressureDegree: 0")
 

@@ -1,6 +1,7 @@
 #include "core/InputError.hpp"
 #include "io/FluidProperties.hpp"
 #include "io/SphDict.hpp"
+#include "models/viscosity/ViscosityModels.hpp"
 
 #include <gtest/gtest.h>
 
@@ -120,8 +121,9 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
               defaults.tensileCorrection.stabilityNegativeFactor);
     EXPECT_EQ(annotated.viscosity.model, defaults.viscosity.model);
     EXPECT_EQ(annotated.viscosity.minimumDistanceFactor, defaults.viscosity.minimumDistanceFactor);
-    EXPECT_EQ(annotated.viscosity.clearyFactor, defaults.viscosity.clearyFactor);
-    EXPECT_EQ(io::defaultClearyFactor(2), 4.963);
+    EXPECT_FALSE(annotated.section("viscosity").has("clearyFactor")); // commented: the default
+    EXPECT_EQ(models::ClearyViscosity::defaultFactor(2), 4.963);
+    EXPECT_EQ(models::ClearyViscosity::defaultFactor(3), 5.8);
     EXPECT_EQ(annotated.viscosity.solution, defaults.viscosity.solution);
     EXPECT_EQ(annotated.viscosity.implicitTolerance, defaults.viscosity.implicitTolerance);
     EXPECT_EQ(annotated.viscosity.implicitMaxIterations, defaults.viscosity.implicitMaxIterations);
