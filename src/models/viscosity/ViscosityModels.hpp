@@ -13,6 +13,7 @@
 #include "core/Catalogue.hpp"
 #include "core/Dictionary.hpp"
 #include "models/viscosity/ClearyViscosity.hpp"
+#include "models/viscosity/MonaghanArtificialViscosity.hpp"
 #include "models/viscosity/MorrisViscosity.hpp"
 #include "models/viscosity/NoViscosity.hpp"
 #include "models/viscosity/ViscosityContext.hpp"
@@ -25,7 +26,7 @@
 namespace sluice::models {
 
 using ViscosityCatalogue =
-    core::Catalogue<MorrisViscosity, ClearyViscosity, NoViscosity>;
+    core::Catalogue<MorrisViscosity, ClearyViscosity, MonaghanArtificialViscosity, NoViscosity>;
 using ViscosityModel = ViscosityCatalogue::Variant;
 
 /// The keys of `viscosity:` that are not a model's own: every model sees them.

@@ -294,7 +294,7 @@ solverDict() { # the base sphDict with the given lines appended
     printf 'solver: wcsph\ndimensions: 2\nkernel:\n  type: wendlandC2\n  smoothingLengthRatio: 1.3\ntime:\n  endTime: 0.001\n  writeInterval: 0.0005\n%s\n' "$1"
 }
 
-broken solverUnknownViscosity wcsphSolver system/sphDict 10 "key 'viscosity.model': expected one of morris, cleary, none, found 'laminar'" < <(solverDict "viscosity:
+broken solverUnknownViscosity wcsphSolver system/sphDict 10 "key 'viscosity.model': expected one of morris, cleary, artificial, none, found 'laminar'" < <(solverDict "viscosity:
   model: laminar")
 
 broken solverUnknownIntegrator wcsphSolver system/sphDict 10 "expected one of leapfrog, symplecticEuler, arkode" < <(solverDict "integrator:
@@ -383,6 +383,14 @@ broken iisphRelativeToleranceOutOfRange iisphSolver system/sphDict 10 "expected 
 
 # A key of another viscosity model (latticeCorrection with cleary) is a warning naming the
 # model that reads it (tests/unit/models/test_ViscosityModels.cpp), not an error.
+broken artificialViscosityImplicit iisphSolver system/sphDict 11 "viscosity model artificial is not linear in the velocities, so it cannot be solved implicitly" < <(iisphDict "viscosity:
+  model: artificial
+  solution: implicit")
+
+broken artificialViscosityNegativeAlpha wcsphSolver system/sphDict 11 "key 'viscosity.alpha': expected a number that is not negative, found '-0.1'" < <(solverDict "viscosity:
+  model: artificial
+  alpha: -0.1")
+
 broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'" < <(solverDict "equationOfState:
   pressureDegree: 0")
 
