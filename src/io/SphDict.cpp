@@ -3,6 +3,7 @@
 #include "core/Log.hpp"
 #include "integration/ArkodeMethods.hpp"
 #include "kernels/Kernels.hpp"
+#include "models/corrections/DensityDiffusion.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
 
 namespace sluice::io {
@@ -151,8 +152,8 @@ SphDict readSphDict(const std::filesystem::path& file) {
 
     const auto diffusion = dict.subDictOrEmpty("densityDiffusion");
     diffusion.warnUnknownKeys({"model", "delta"});
-    s.densityDiffusion.model = diffusion.getChoiceOr(
-        "model", {"fourtakas", "molteniColagrossi", "none"}, s.densityDiffusion.model);
+    s.densityDiffusion.model = diffusion.getChoiceOr("model", models::DiffusionCatalogue::names(),
+                                                     s.densityDiffusion.model);
     s.densityDiffusion.delta =
         diffusion.getOr<double>("delta", s.densityDiffusion.delta, core::nonNegative<double>());
 

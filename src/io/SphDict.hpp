@@ -75,7 +75,7 @@ struct SphDict {
     } particleShifting;
 
     struct DensityDiffusion {
-        std::string model = "fourtakas"; ///< fourtakas | molteniColagrossi | none
+        std::string model = "fourtakas"; ///< a name of models::DiffusionCatalogue
         double delta = 0.1;              ///< delta of delta-SPH [-]
     } densityDiffusion;
 

@@ -22,6 +22,7 @@
 namespace sluice::models {
 
 struct FourtakasDiffusion {
+    static constexpr const char* name = "fourtakas";
     template <class Vec>
     static double difference(double rhoa, double rhob, const Vec& rab, const Vec& g,
                              double rho0OverC02) {

@@ -20,6 +20,7 @@
 namespace sluice::models {
 
 struct MolteniColagrossiDiffusion {
+    static constexpr const char* name = "molteniColagrossi";
     /// The density difference that diffuses.
     template <class Vec>
     static double difference(double rhoa, double rhob, const Vec& /*rab*/, const Vec& /*g*/,

@@ -49,34 +49,12 @@ io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
     return sph;
 }
 
+namespace {
+
+/// The sound speed: from the restart file (so a restart continues exactly), a number, or auto
+/// (io::autoSoundSpeed from the fluid's height and speed), with the reason for the log.
 template <int Dim>
-CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
-    CaseData<Dim> c;
-    c.caseDir = caseDir;
-    c.sph = sph;
-    c.fluid = io::readFluidProperties(caseDir / "constant" / "fluidProperties", sph.dimensions);
-
-    c.startFile = startFile(caseDir, sph);
-    c.start = io::readParticleFile<Dim>(c.startFile);
-    c.restarted = c.start.time > 0.0;
-    if (c.start.time >= sph.time.endTime) {
-        throw core::InputError(sph.file, 0, "time.endTime",
-                               "the start time " + core::formatNumber(c.start.time) + " s (" +
-                                   c.startFile.string() + ") is not before endTime " +
-                                   core::formatNumber(sph.time.endTime) + " s");
-    }
-
-    if (sph.particleSpacing) {
-        c.particleSpacing = *sph.particleSpacing;
-    } else if (c.start.particleSpacing && *c.start.particleSpacing > 0.0) {
-        c.particleSpacing = *c.start.particleSpacing;
-    } else {
-        throw core::InputError(sph.file, 0, "particleSpacing",
-                               c.startFile.string() +
-                                   " records no particleSpacing; give particleSpacing in sphDict");
-    }
-
-    // The sound speed: from the restart file (so a restart continues exactly), a number, or auto.
+void settleSoundSpeed(CaseData<Dim>& c) {
     const auto& set = c.start.particles;
     const double g = c.fluid.gravity.norm();
     double low = std::numeric_limits<double>::max();
@@ -120,6 +98,38 @@ CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
         c.soundSpeed = e.value;
         c.soundSpeedReason = "auto: " + e.reason;
     }
+}
+
+} // namespace
+
+template <int Dim>
+CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
+    CaseData<Dim> c;
+    c.caseDir = caseDir;
+    c.sph = sph;
+    c.fluid = io::readFluidProperties(caseDir / "constant" / "fluidProperties", sph.dimensions);
+
+    c.startFile = startFile(caseDir, sph);
+    c.start = io::readParticleFile<Dim>(c.startFile);
+    c.restarted = c.start.time > 0.0;
+    if (c.start.time >= sph.time.endTime) {
+        throw core::InputError(sph.file, 0, "time.endTime",
+                               "the start time " + core::formatNumber(c.start.time) + " s (" +
+                                   c.startFile.string() + ") is not before endTime " +
+                                   core::formatNumber(sph.time.endTime) + " s");
+    }
+
+    if (sph.particleSpacing) {
+        c.particleSpacing = *sph.particleSpacing;
+    } else if (c.start.particleSpacing && *c.start.particleSpacing > 0.0) {
+        c.particleSpacing = *c.start.particleSpacing;
+    } else {
+        throw core::InputError(sph.file, 0, "particleSpacing",
+                               c.startFile.string() +
+                                   " records no particleSpacing; give particleSpacing in sphDict");
+    }
+
+    settleSoundSpeed(c);
     return c;
 }
 

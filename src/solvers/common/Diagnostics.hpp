@@ -50,6 +50,16 @@ StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0,
     return r;
 }
 
+/// The number of fluid particles.
+template <int Dim>
+std::size_t fluidCount(const particles::ParticleSet<Dim>& set) {
+    std::size_t count = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        count += set.kindOf(i) == particles::Kind::fluid ? 1 : 0;
+    }
+    return count;
+}
+
 /// The box a fluid particle must stay in.
 template <int Dim>
 struct AllowedBox {

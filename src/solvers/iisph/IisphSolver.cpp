@@ -40,6 +40,37 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     , time_(data.start.time)
     , regions_(data.start.extras.regions) {
     const auto& sph = data.sph;
+    refuseCombinations(sph);
+    implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
+                                                                   data.restarted, set_.size());
+    if (sph.particleShifting.model == "sun") {
+        shifting_.emplace(models::SunParticleShifting::Settings{
+            sph.particleShifting.coefficient, sph.particleShifting.surfaceThreshold,
+            sph.particleShifting.nearSurfaceThreshold});
+    }
+    setUpPressureSolve(sph, log);
+    viscousStepLimit_ = implicitViscosity_ ? std::numeric_limits<double>::max()
+                                           : models::withViscosity(viscosity_, [&](const auto& v) {
+                                                 return v.explicitStepLimit(h_);
+                                             });
+
+    const std::size_t n = set_.size();
+    fields_.resize(n);
+    viscousVelocity_.assign(n, Vec::Zero());
+    fluidCount_ = solvers::fluidCount(set_);
+    setIncompressibleMasses();
+    sigma_ = latticeKernelSum() * std::pow(dx_, Dim);
+    writeBanner(log, data);
+    motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
+                                                  data.start.extras.regions);
+    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
+    if (functions_ && !data.restarted) {
+        functions_->execute(time_, set_, true); // the start time's row
+    }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::refuseCombinations(const io::SphDict& sph) {
     const auto& tc = sph.tensileCorrection;
     if (tc.stabilityNegativeFactor > 0.0 || tc.stabilityPositiveFactor > 0.0) {
         solvers::failAtKey(sph, "tensileCorrection", "stabilityNegativeFactor",
@@ -54,19 +85,16 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
                            "the step, not a right-hand side an ODE integrator can call; use "
                            "symplecticEuler");
     }
-    implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
-                                                                   data.restarted, set_.size());
-    if (sph.particleShifting.model == "sun") {
-        shifting_.emplace(models::SunParticleShifting::Settings{
-            sph.particleShifting.coefficient, sph.particleShifting.surfaceThreshold,
-            sph.particleShifting.nearSurfaceThreshold});
-    }
     const std::string wallType = sph.boundaryType.value_or("adami");
     if (wallType != "adami") {
         throw core::InputError(sph.file, sph.boundaryLine, "boundary.type",
                                "unknown boundary type '" + wallType +
                                    "' for iisph; valid boundary types: adami");
     }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::setUpPressureSolve(const io::SphDict& sph, std::ostream& log) {
     if (sph.kernel.smoothingLengthRatio > 1.6 && sph.pressureSolver.freeSurface) {
         log << "Warning: " << sph.file << ": kernel.smoothingLengthRatio "
             << core::formatNumber(sph.kernel.smoothingLengthRatio)
@@ -104,32 +132,31 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
                    "(tutorials/iisph/taylorGreen2D has the settings)\n";
         }
     }
-    viscousStepLimit_ = implicitViscosity_ ? std::numeric_limits<double>::max()
-                                           : models::withViscosity(viscosity_, [&](const auto& v) {
-                                                 return v.explicitStepLimit(h_);
-                                             });
+}
 
-    const std::size_t n = set_.size();
-    fields_.resize(n);
-    viscousVelocity_.assign(n, Vec::Zero());
-    for (std::size_t i = 0; i < n; ++i) {
-        fluidCount_ += set_.kindOf(i) == particles::Kind::fluid ? 1 : 0;
-    }
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::setIncompressibleMasses() {
     // Incompressible particles all carry the same mass rho0 dx^d (a case generated with a
     // hydrostatic density for WCSPH has slightly heavier deep particles, which the pressure
     // solve would push apart). Walls take rho0 in the pressure force.
     const double mass = rho0_ * std::pow(dx_, Dim);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < set_.size(); ++i) {
         set_.mass[i] = mass;
         if (set_.kindOf(i) != particles::Kind::fluid) {
             set_.density[i] = rho0_;
             set_.pressure[i] = 0.0;
         }
     }
-    sigma_ = latticeKernelSum() * std::pow(dx_, Dim);
+}
 
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
+                                           const solvers::CaseData<Dim>& data) const {
+    const auto& sph = data.sph;
+    const std::size_t n = set_.size();
+    const double mass = rho0_ * std::pow(dx_, Dim);
     log << "IISPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
-        << " wall particles (" << wallType << " walls), dx = " << core::formatNumber(dx_) << " m\n"
+        << " wall particles (adami walls), dx = " << core::formatNumber(dx_) << " m\n"
         << "  particle mass rho0 dx^d = " << core::formatNumber(mass)
         << " kg, lattice kernel sum dx^d sum W = " << core::formatNumber(sigma_) << "\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
@@ -151,12 +178,6 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     if (data.restarted) {
         log << "  restarted from " << data.startFile.string()
             << " at t = " << core::formatNumber(time_) << " s\n";
-    }
-    motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
-                                                  data.start.extras.regions);
-    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
-    if (functions_ && !data.restarted) {
-        functions_->execute(time_, set_, true); // the start time's row
     }
 }
 

@@ -79,6 +79,11 @@ public:
     const StageTimes& stageTimes() const { return stageTimes_; }
 
 private:
+    // Set-up.
+    static void refuseCombinations(const io::SphDict& sph);
+    void setUpPressureSolve(const io::SphDict& sph, std::ostream& log);
+    void setIncompressibleMasses();
+    void writeBanner(std::ostream& log, const solvers::CaseData<Dim>& data) const;
     // The stages of a step, in order.
     void updateNeighbours();
     void computeDensity();

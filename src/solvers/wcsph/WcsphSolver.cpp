@@ -4,8 +4,7 @@
 #include "core/Log.hpp"
 #include "io/TimeDirectories.hpp"
 #include "models/boundary/WallTreatments.hpp"
-#include "models/corrections/FourtakasDiffusion.hpp"
-#include "models/corrections/MolteniColagrossiDiffusion.hpp"
+#include "models/corrections/DensityDiffusion.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
 #include "solvers/common/StageTimer.hpp"
 #include "solvers/common/createFunctionObjects.hpp"
@@ -48,6 +47,39 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , time_(data.start.time)
     , regions_(data.start.extras.regions) {
     const auto& sph = data.sph;
+    refuseCombinations(sph);
+    if (sph.particleShifting.model == "sun") {
+        shifting_.emplace(models::SunParticleShifting::Settings{
+            sph.particleShifting.coefficient, sph.particleShifting.surfaceThreshold,
+            sph.particleShifting.nearSurfaceThreshold});
+    }
+    if (sph.integrator.type == "arkode") {
+        createArkode(data);
+    }
+    implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
+                                                                   data.restarted, set_.size());
+    createWalls(data);
+    viscousStepLimit_ = implicitViscosity_ ? std::numeric_limits<double>::max()
+                                           : models::withViscosity(viscosity_, [&](const auto& v) {
+                                                 return v.explicitStepLimit(h_);
+                                             });
+    const std::size_t n = set_.size();
+    acceleration_.assign(n, Vec::Zero());
+    densityRate_.assign(n, 0.0);
+    viscousVelocity_.assign(n, Vec::Zero());
+    pOverRho2_.assign(n, 0.0);
+    tensileR_.assign(n, 0.0);
+    fluidCount_ = solvers::fluidCount(set_);
+    startAcceleration(data);
+    writeBanner(log, data);
+    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
+    if (functions_ && !data.restarted) {
+        functions_->execute(time_, set_, true); // the start time's row
+    }
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::refuseCombinations(const io::SphDict& sph) {
     solvers::warnUnusedSections(sph, {"pressureSolver"}, "wcsph");
     if (sph.integrator.type == "arkode" && sph.viscosity.solution == "implicit") {
         solvers::failAtKey(sph, "viscosity", "solution",
@@ -55,62 +87,51 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
                            "explicit Runge-Kutta table needs the viscous force in its right-hand "
                            "side; use solution: explicit, or integrator leapfrog");
     }
-    if (sph.particleShifting.model == "sun") {
-        if (sph.integrator.type == "arkode") {
-            solvers::failAtKey(sph, "particleShifting", "model",
-                               "particle shifting moves particles between steps, which ARKODE's "
-                               "error control would count as error; use integrator leapfrog or "
-                               "symplecticEuler with it");
-        }
-        shifting_.emplace(models::SunParticleShifting::Settings{
-            sph.particleShifting.coefficient, sph.particleShifting.surfaceThreshold,
-            sph.particleShifting.nearSurfaceThreshold});
+    if (sph.particleShifting.model == "sun" && sph.integrator.type == "arkode") {
+        solvers::failAtKey(sph, "particleShifting", "model",
+                           "particle shifting moves particles between steps, which ARKODE's "
+                           "error control would count as error; use integrator leapfrog or "
+                           "symplecticEuler with it");
     }
-    if (sph.integrator.type == "arkode") {
-        const typename integration::ArkodeIntegrator<Dim>::Settings settings{
-            sph.integrator.arkodeMethod, sph.integrator.arkodeAdaptive,
-            sph.integrator.relativeTolerance, sph.integrator.absoluteTolerance};
-        try {
-            arkode_ = std::make_unique<integration::ArkodeIntegrator<Dim>>(
-                settings, set_.size(),
-                [this](double t, auto& y, auto& rates) { stageRates(t, y, rates); });
-        } catch (const std::invalid_argument& e) {
-            const auto arkode = sph.section("integrator").subDictOrEmpty("arkode");
-            const bool embedding = std::string(e.what()).find("embedded") != std::string::npos;
-            arkode.failWith(embedding ? "adaptive" : "method", e.what());
-        }
-        const auto next = data.start.extras.fieldValues.find("arkodeNextStep");
-        if (data.restarted && next != data.start.extras.fieldValues.end()) {
-            arkodeNextStep_ = next->second;
-        }
-    }
-    implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
-                                                                   data.restarted, set_.size());
-    const std::string wallType = sph.boundaryType.value_or("adami");
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::createWalls(const solvers::CaseData<Dim>& data) {
+    const auto& sph = data.sph;
+    wallType_ = sph.boundaryType.value_or("adami");
     const auto& registry = models::wallTreatments<Dim, Kernel>();
-    if (!registry.contains(wallType)) {
+    if (!registry.contains(wallType_)) {
         throw core::InputError(sph.file, sph.boundaryLine, "boundary.type",
-                               registry.unknownNameMessage(wallType));
+                               registry.unknownNameMessage(wallType_));
     }
-    walls_ = registry.create(wallType);
+    walls_ = registry.create(wallType_);
     motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
                                                   data.start.extras.regions);
-    mirroredWalls_ = wallType == "adami";
-    viscousStepLimit_ = implicitViscosity_ ? std::numeric_limits<double>::max()
-                                           : models::withViscosity(viscosity_, [&](const auto& v) {
-                                                 return v.explicitStepLimit(h_);
-                                             });
+    mirroredWalls_ = wallType_ == "adami";
+}
 
-    const std::size_t n = set_.size();
-    acceleration_.assign(n, Vec::Zero());
-    densityRate_.assign(n, 0.0);
-    viscousVelocity_.assign(n, Vec::Zero());
-    pOverRho2_.assign(n, 0.0);
-    tensileR_.assign(n, 0.0);
-    for (std::size_t i = 0; i < n; ++i) {
-        fluidCount_ += set_.kindOf(i) == particles::Kind::fluid ? 1 : 0;
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::createArkode(const solvers::CaseData<Dim>& data) {
+    const auto& in = data.sph.integrator;
+    const typename integration::ArkodeIntegrator<Dim>::Settings settings{
+        in.arkodeMethod, in.arkodeAdaptive, in.relativeTolerance, in.absoluteTolerance};
+    try {
+        arkode_ = std::make_unique<integration::ArkodeIntegrator<Dim>>(
+            settings, set_.size(),
+            [this](double t, auto& y, auto& rates) { stageRates(t, y, rates); });
+    } catch (const std::invalid_argument& e) {
+        const auto arkode = data.sph.section("integrator").subDictOrEmpty("arkode");
+        const bool embedding = std::string(e.what()).find("embedded") != std::string::npos;
+        arkode.failWith(embedding ? "adaptive" : "method", e.what());
     }
+    const auto next = data.start.extras.fieldValues.find("arkodeNextStep");
+    if (data.restarted && next != data.start.extras.fieldValues.end()) {
+        arkodeNextStep_ = next->second;
+    }
+}
 
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& data) {
     const auto* a = data.start.extras.array("acceleration");
     const auto* r = data.start.extras.array("densityRate");
     const auto rate = data.start.extras.fieldValues.find("maxViscousRate");
@@ -120,7 +141,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     if (data.restarted && a && r && a->components == 3 &&
         rate != data.start.extras.fieldValues.end()) {
         // Continue from the acceleration the last step left, bit for bit.
-        for (std::size_t i = 0; i < n; ++i) {
+        for (std::size_t i = 0; i < set_.size(); ++i) {
             for (int k = 0; k < Dim; ++k) {
                 acceleration_[i][k] = a->values[3 * i + static_cast<std::size_t>(k)];
             }
@@ -132,8 +153,13 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         updateWalls(time_, 0.0);
         computeAcceleration();
     }
+}
 
-    log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
+                                           const solvers::CaseData<Dim>& data) const {
+    const auto& sph = data.sph;
+    log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << set_.size() - fluidCount_
         << " wall particles, dx = " << core::formatNumber(dx_) << " m\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
         << " m, support radius " << core::formatNumber(W_.supportRadius()) << " m\n"
@@ -144,7 +170,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         << "  viscosity "
         << models::withViscosity(viscosity_, [](const auto& v) { return v.describe(); }) << ", "
         << sph.viscosity.solution << ", density diffusion " << diffusionModel_
-        << " (delta = " << core::formatNumber(delta_) << "), walls " << wallType
+        << " (delta = " << core::formatNumber(delta_) << "), walls " << wallType_
         << ", tensile correction " << (tensile_.enabled() ? "on" : "off") << ", integrator "
         << sph.integrator.type;
     if (arkode_) {
@@ -160,10 +186,6 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     if (data.restarted) {
         log << "  restarted from " << data.startFile.string()
             << " at t = " << core::formatNumber(time_) << " s\n";
-    }
-    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
-    if (functions_ && !data.restarted) {
-        functions_->execute(time_, set_, true); // the start time's row
     }
 }
 
@@ -333,17 +355,12 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::computeDensityRate() {
     const solvers::StageTimer timer(stageTimes_.density);
     const double c0 = eos_.soundSpeed();
-    const DiffusionParameters p{2.0 * delta_ * h_ * c0, eta2_, eos_.restDensity() / (c0 * c0)};
-    if (diffusionModel_ == "fourtakas") {
-        wcsph::computeDensityRate<Dim, Kernel, models::FourtakasDiffusion>(set_, search_, W_, p,
-                                                                           gravity_, densityRate_);
-    } else if (diffusionModel_ == "molteniColagrossi") {
-        wcsph::computeDensityRate<Dim, Kernel, models::MolteniColagrossiDiffusion>(
-            set_, search_, W_, p, gravity_, densityRate_);
-    } else {
-        wcsph::computeDensityRate<Dim, Kernel, NoDiffusion>(set_, search_, W_, p, gravity_,
-                                                            densityRate_);
-    }
+    const models::DiffusionParameters p{2.0 * delta_ * h_ * c0, eta2_,
+                                        eos_.restDensity() / (c0 * c0)};
+    models::DiffusionCatalogue::visit(diffusionModel_, [&]<class Diffusion>() {
+        wcsph::computeDensityRate<Dim, Kernel, Diffusion>(set_, search_, W_, p, gravity_,
+                                                          densityRate_);
+    });
 }
 
 template <int Dim, class Kernel>

@@ -74,6 +74,12 @@ public:
     const StageTimes& stageTimes() const { return stageTimes_; }
 
 private:
+    // Set-up.
+    static void refuseCombinations(const io::SphDict& sph);
+    void createWalls(const solvers::CaseData<Dim>& data);
+    void createArkode(const solvers::CaseData<Dim>& data);
+    void startAcceleration(const solvers::CaseData<Dim>& data);
+    void writeBanner(std::ostream& log, const solvers::CaseData<Dim>& data) const;
     // The stages of a step, in order.
     void kick(double dt);
     void updateDensity(double dt);
@@ -126,6 +132,7 @@ private:
     typename integration::ArkodeIntegrator<Dim>::Stats arkodeStats_;
     double arkodeNextStep_ = 0.0; ///< ARKODE's proposed step (adaptive), written for restarts
     bool mirroredWalls_ = false;  ///< Adami walls: no-slip by mirroring the fluid's velocity
+    std::string wallType_;        ///< boundary.type
     integration::Scheme scheme_;
     models::ViscosityModel viscosity_; ///< viscosity.model with its own keys
     std::string diffusionModel_;

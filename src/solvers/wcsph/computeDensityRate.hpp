@@ -1,18 +1,17 @@
 #pragma once
 // The density rate of every fluid particle: the continuity equation 3-10 with the delta-SPH
-// density-diffusion term,
+// density-diffusion term of models/corrections/DensityDiffusion.hpp,
 //
-//   d rho_a/dt = sum_b m_b v_ab . grad_a W_ab
-//              + 2 delta h c0 sum_{b fluid} D_ab (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) m_b /
-//              rho_b
+//   d rho_a/dt = sum_b m_b v_ab . grad_a W_ab + sum_{b fluid} densityDiffusion<Diffusion>(a, b)
 //
-// with D_ab the Diffusion model's density difference. The integrators call it with the velocity
+// The integrators call it with the velocity
 // after the first kick (see integration/Leapfrog.hpp), which is what makes the density
 // update time-reversible; a density rate from the same velocities as the accelerations would
 // integrate the acoustic waves by forward Euler, which grows without bound. Each particle
 // writes only its own rate: no atomics.
 
 #include "models/continuity/ContinuityEquation.hpp"
+#include "models/corrections/DensityDiffusion.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -22,19 +21,11 @@
 
 namespace sluice::wcsph {
 
-/// densityDiffusion.model: none
-struct NoDiffusion {};
-
-struct DiffusionParameters {
-    double scale;       ///< 2 delta h c0 [m^2/s]
-    double eta2;        ///< eta^2 [m^2]
-    double rho0OverC02; ///< rho0 / c0^2 [kg s^2/m^5]
-};
-
 template <int Dim, class Kernel, class Diffusion>
 void computeDensityRate(const particles::ParticleSet<Dim>& set,
                         const particles::NeighbourSearch<Dim>& search, const Kernel& W,
-                        const DiffusionParameters& p, const Eigen::Matrix<double, Dim, 1>& gravity,
+                        const models::DiffusionParameters& p,
+                        const Eigen::Matrix<double, Dim, 1>& gravity,
                         std::vector<double>& densityRate) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
@@ -54,12 +45,9 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
             const Vec gradW = W.F(std::sqrt(r2)) * rab;
             const double mb = set.mass[b];
             rate += models::ContinuityEquation::pair(mb, Vec(va - set.velocity[b]), gradW);
-            if constexpr (!std::is_same_v<Diffusion, NoDiffusion>) {
-                if (set.kindOf(b) == particles::Kind::fluid) {
-                    const double rhob = set.density[b];
-                    const double d = Diffusion::difference(rhoa, rhob, rab, gravity, p.rho0OverC02);
-                    rate += p.scale * d * rab.dot(gradW) / (r2 + p.eta2) * mb / rhob;
-                }
+            if (set.kindOf(b) == particles::Kind::fluid) {
+                rate += models::densityDiffusion<Diffusion>(p, rhoa, set.density[b], mb, rab, r2,
+                                                            gradW, gravity);
             }
         }
         densityRate[a] = rate;

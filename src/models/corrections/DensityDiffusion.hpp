@@ -1,0 +1,49 @@
+#pragma once
+// The density-diffusion catalogue and the delta-SPH term they share (doc/theory.md §3), added
+// to the continuity equation 3-10 for fluid pairs:
+//
+//   d rho_a/dt += 2 delta h c0 sum_{b fluid} D_ab (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) m_b /
+//   rho_b
+//
+// D_ab the model's density difference (Model::difference): rho_a - rho_b for Molteni &
+// Colagrossi, with the hydrostatic part taken out for Fourtakas et al. delta = densityDiffusion
+// .delta, eta^2 = viscosity.minimumDistanceFactor dx^2. Adding a model is its file (a name and
+// difference()) plus one entry in DiffusionCatalogue.
+//
+// Example specification (system/sphDict):
+//   densityDiffusion:
+//     model: fourtakas      # fourtakas | molteniColagrossi | none
+//     delta: 0.1
+
+#include "core/Catalogue.hpp"
+#include "models/corrections/FourtakasDiffusion.hpp"
+#include "models/corrections/MolteniColagrossiDiffusion.hpp"
+#include "models/corrections/NoDiffusion.hpp"
+
+#include <type_traits>
+
+namespace sluice::models {
+
+using DiffusionCatalogue =
+    core::Catalogue<FourtakasDiffusion, MolteniColagrossiDiffusion, NoDiffusion>;
+
+/// What the delta-SPH term needs of the case.
+struct DiffusionParameters {
+    double scale;       ///< 2 delta h c0 [m^2/s]
+    double eta2;        ///< eta^2 [m^2]
+    double rho0OverC02; ///< rho0 / c0^2 [kg s^2/m^5]
+};
+
+/// The term's share of fluid neighbour b in d rho_a / dt [kg/(m^3 s)].
+template <class Model, class Vec>
+double densityDiffusion(const DiffusionParameters& p, double rhoa, double rhob, double mb,
+                        const Vec& rab, double r2, const Vec& gradW, const Vec& gravity) {
+    if constexpr (std::is_same_v<Model, NoDiffusion>) {
+        return 0.0;
+    } else {
+        const double d = Model::difference(rhoa, rhob, rab, gravity, p.rho0OverC02);
+        return p.scale * d * rab.dot(gradW) / (r2 + p.eta2) * mb / rhob;
+    }
+}
+
+} // namespace sluice::models
