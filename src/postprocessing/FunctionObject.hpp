@@ -13,7 +13,6 @@
 #include "core/Dictionary.hpp"
 #include "core/Registry.hpp"
 #include "io/ParticleFile.hpp"
-#include "models/viscosity/ViscosityModels.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -34,7 +33,17 @@ struct Physics {
     double dx = 0.0;                 ///< particle spacing [m]
     double rho0 = 1000.0;            ///< [kg/m^3]
     Vec gravity = Vec::Zero();       ///< [m/s^2]
-    models::ViscosityModel viscosity = models::NoViscosity{}; ///< the solver's own model
+    /// The acceleration of a fluid particle from one neighbour, as the solver's pair loop
+    /// computes it, in two parts (for forces).
+    struct PairAcceleration {
+        Vec pressure = Vec::Zero();
+        Vec viscous = Vec::Zero();
+    };
+    using PairAccelerationFunction =
+        std::function<PairAcceleration(std::size_t fluid, std::size_t neighbour)>;
+    PairAccelerationFunction pairAcceleration = [](std::size_t, std::size_t) {
+        return PairAcceleration{};
+    };
 };
 
 /// The state a function object measures: the particles, a cell list of their positions (for

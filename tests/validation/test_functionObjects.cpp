@@ -114,3 +114,76 @@ TEST(FunctionObjects, WcsphHydrostaticTankGivesTheKnownAnswers) {
 TEST(FunctionObjects, IisphHydrostaticTankGivesTheKnownAnswers) {
     checkTank<iisph::IisphSolver<2, kernels::WendlandC2<2>>>("iisph");
 }
+
+// forces reports the force the solver applied (Physics::pairAcceleration, the solver's own pair
+// term), whatever the wall treatment, background pressure, tensile correction and viscosity
+// model: in the WCSPH dam break (a / dx 20, to t = 2 ms), at every step the fluid's momentum
+// balance sum_a m_a a_a = M g - F_walls holds with forces' F_walls to round-off (fluid pairs
+// cancel in the sum). Before this, forces used the gauge pressure, Adami's mirror with dynamic
+// walls, no tensile term and the uncorrected viscosity.
+TEST(FunctionObjects, ForcesAreTheWallTermsTheWcsphSolverApplied) {
+    const std::vector<std::pair<std::string, std::vector<std::pair<std::string, std::string>>>>
+        options = {
+            {"defaults", {}},
+            {"dynamicWallsBackgroundPressureCleary",
+             {{"boundary", "{type: dynamic}"},
+              {"equationOfState", "{backgroundPressure: 500}"},
+              {"viscosity", "{model: cleary}"}}},
+            {"tensileArtificial",
+             {{"tensileCorrection",
+               "{stabilityNegativeFactor: 0.2, stabilityPositiveFactor: 0.01}"},
+              {"viscosity", "{model: artificial, alpha: 0.05}"}}},
+            {"latticeCorrectionBackgroundPressure",
+             {{"viscosity", "{model: morris, latticeCorrection: true}"},
+              {"equationOfState", "{backgroundPressure: 1000}"}}},
+        };
+    for (const auto& [name, settings] : options) {
+        validation::ValidationCase c("wcsph/damBreak2D", "forcesBalance_" + name);
+        c.set("system/particleDict", "particleSpacing", "0.0028575");
+        c.set("system/sphDict", "functions", "{tank: {type: forces, region: tank}}");
+        for (const auto& [key, value] : settings) {
+            c.set("system/sphDict", key, value);
+        }
+        c.generate<2>();
+        std::stringstream log;
+        std::vector<std::pair<double, Eigen::Vector2d>> momentumRate; // (t, sum_a m_a a_a)
+        double weight = 0.0;
+        {
+            wcsph::WcsphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>(), log);
+            const auto observe = [&](double t, bool) {
+                const auto& set = solver.particles();
+                Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+                double mass = 0.0;
+                for (std::size_t i = 0; i < set.size(); ++i) {
+                    if (set.kindOf(i) == particles::Kind::fluid) {
+                        sum += set.mass[i] * solver.acceleration()[i];
+                        mass += set.mass[i];
+                    }
+                }
+                weight = mass * g;
+                momentumRate.emplace_back(t, sum);
+            };
+            ASSERT_EQ(validation::run(solver, 0.002, 0.001, log, observe), 0) << log.str();
+        }
+        const auto rows = readRows(c.dir(), "tank", "force");
+        double worst = 0.0, largestWallForce = 0.0;
+        std::size_t matched = 0;
+        for (const auto& [t, rate] : momentumRate) {
+            for (const auto& r : rows) {
+                if (std::abs(r[0] - t) <= 1e-10 * t) {
+                    const Eigen::Vector2d wallForce(r[1], r[2]);
+                    const Eigen::Vector2d onFluid = Eigen::Vector2d(0.0, -weight) - wallForce;
+                    worst = std::max(worst, (onFluid - rate).norm());
+                    largestWallForce = std::max(largestWallForce, wallForce.norm());
+                    ++matched;
+                }
+            }
+        }
+        std::printf("%s: %zu steps, fluid weight %.4g N/m, wall force up to %.4g N/m, momentum "
+                    "balance off by %.2e N/m at most\n",
+                    name.c_str(), matched, weight, largestWallForce, worst);
+        EXPECT_GT(matched, 20u);
+        EXPECT_GT(largestWallForce, 0.5 * weight);
+        EXPECT_LT(worst, 1e-9 * weight);
+    }
+}

@@ -70,8 +70,7 @@ int Gmres::applyOperator(void* self, N_Vector v, N_Vector z) {
     return 0;
 }
 
-int Gmres::applyPreconditioner(void* self, N_Vector r, N_Vector z, double /*tol*/,
-                               int /*type*/) {
+int Gmres::applyPreconditioner(void* self, N_Vector r, N_Vector z, double /*tol*/, int /*type*/) {
     auto& me = *static_cast<Gmres*>(self);
     (*me.preconditioner_)(N_VGetArrayPointer(r), N_VGetArrayPointer(z));
     return 0;

@@ -1,6 +1,6 @@
 #pragma once
 // The function objects of a case (postprocessing/FunctionObjects.hpp), with what they use of a
-// solver: its kernel, the fluid's constants and the solver's own viscosity model. Nothing when
+// solver: its kernel, the fluid's constants and its pair term (for forces). Nothing when
 // system/sphDict lists no `functions:` (or the case has no sphDict file, as in benchmarks);
 // with checkOnly (checkCase) the objects are built and checked, and write nothing.
 
@@ -16,7 +16,7 @@ template <int Dim, class Kernel>
 std::unique_ptr<postprocessing::FunctionObjects<Dim>>
 createFunctionObjects(const CaseData<Dim>& data, const Kernel& W,
                       const std::optional<particles::PeriodicDomain<Dim>>& domain,
-                      const models::ViscosityModel& viscosity) {
+                      typename postprocessing::Physics<Dim>::PairAccelerationFunction pair) {
     if (!data.sph.dictionary) {
         return nullptr;
     }
@@ -27,7 +27,7 @@ createFunctionObjects(const CaseData<Dim>& data, const Kernel& W,
     p.dx = data.particleSpacing;
     p.rho0 = data.fluid.density;
     p.gravity = data.fluid.gravity.template head<Dim>();
-    p.viscosity = viscosity;
+    p.pairAcceleration = std::move(pair);
     auto functions = std::make_unique<postprocessing::FunctionObjects<Dim>>(
         data.sph.section("functions"), data.start.time, data.start.extras.regions, std::move(p),
         domain);

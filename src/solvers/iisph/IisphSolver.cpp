@@ -63,7 +63,8 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     writeBanner(log, data);
     motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
                                                   data.start.extras.regions);
-    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
+    functions_ = solvers::createFunctionObjects(
+        data, W_, domain_, [this](std::size_t i, std::size_t b) { return pairAcceleration(i, b); });
     if (functions_ && !data.restarted) {
         functions_->execute(time_, set_, true); // the start time's row
     }
@@ -320,6 +321,25 @@ void IisphSolver<Dim, Kernel>::shiftParticles(double dt) {
     // No sound speed: the shift's Mach number is the step's reach, U_max dt / (2h).
     const double maxSpeed = solvers::fluidReport(set_, rho0_).maxSpeed;
     shifting_->shift(set_, search_, W_, dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
+}
+
+template <int Dim, class Kernel>
+typename postprocessing::Physics<Dim>::PairAcceleration
+IisphSolver<Dim, Kernel>::pairAcceleration(std::size_t i, std::size_t b) const {
+    // The pressure term of the step's last pressures (pressureAcceleration.hpp) and the viscous
+    // term of the viscosity model with the walls' no-slip velocity of the step.
+    const Vec rib = search_.separation(set_.position[i], set_.position[b]);
+    const double r2 = rib.squaredNorm();
+    const Vec gradW = W_.F(std::sqrt(r2)) * rib;
+    const double rhoi = set_.density[i];
+    typename postprocessing::Physics<Dim>::PairAcceleration p;
+    p.pressure = iisph::pressurePair(set_.mass[b], set_.pressure[i] / (rhoi * rhoi),
+                                     set_.pressure[b], set_.density[b], gradW);
+    p.viscous = models::withViscosity(viscosity_, [&](const auto& viscosity) -> Vec {
+        return viscosity.pair(set_.mass[b], rhoi, set_.density[b], rib, r2,
+                              Vec(set_.velocity[i] - viscousVelocity_[b]), gradW);
+    });
+    return p;
 }
 
 template <int Dim, class Kernel>

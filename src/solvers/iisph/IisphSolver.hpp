@@ -92,6 +92,9 @@ private:
     void pressureSolve(double dt);
     void integration(double dt); ///< with solveViscosity between the velocity and the drift
     void solveViscosity(double dt);
+    /// Neighbour b's term in dv_i/dt (forces): pressure and viscous parts.
+    typename postprocessing::Physics<Dim>::PairAcceleration pairAcceleration(std::size_t i,
+                                                                             std::size_t b) const;
     /// What a time directory holds beside the contract: regions, the viscous warm start.
     io::Extras extras(const std::vector<Vec>& change) const;
 

@@ -13,6 +13,12 @@
 
 namespace sluice::iisph {
 
+/// Neighbour b's term in a^p_i, p_i / rho_i^2 = pi.
+template <class Vec>
+Vec pressurePair(double mb, double pi, double pb, double rhob, const Vec& gradW) {
+    return -(mb * (pi + pb / (rhob * rhob))) * gradW;
+}
+
 template <int Dim>
 void pressureAcceleration(const particles::ParticleSet<Dim>& set,
                           const particles::NeighbourSearch<Dim>& search, const PairKernels<Dim>& k,
@@ -33,8 +39,7 @@ void pressureAcceleration(const particles::ParticleSet<Dim>& set,
         Vec a = Vec::Zero();
         for (std::size_t j = 0; j < list.size(); ++j) {
             const auto b = list[j];
-            const double rhob = set.density[b];
-            a -= (set.mass[b] * (pi + pressure[b] / (rhob * rhob))) * gradients[j];
+            a += pressurePair(set.mass[b], pi, pressure[b], set.density[b], gradients[j]);
         }
         acceleration[i] = a;
     }

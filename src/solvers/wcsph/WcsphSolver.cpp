@@ -72,7 +72,8 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     fluidCount_ = solvers::fluidCount(set_);
     startAcceleration(data);
     writeBanner(log, data);
-    functions_ = solvers::createFunctionObjects(data, W_, domain_, viscosity_);
+    functions_ = solvers::createFunctionObjects(
+        data, W_, domain_, [this](std::size_t a, std::size_t b) { return pairAcceleration(a, b); });
     if (functions_ && !data.restarted) {
         functions_->execute(time_, set_, true); // the start time's row
     }
@@ -443,6 +444,20 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
             return wcsph::computeAcceleration<Dim, Kernel>(in, W_, viscosity, tensile_, gravity_,
                                                            acceleration_);
         });
+}
+
+template <int Dim, class Kernel>
+typename postprocessing::Physics<Dim>::PairAcceleration
+WcsphSolver<Dim, Kernel>::pairAcceleration(std::size_t a, std::size_t b) const {
+    // The term of the last computeAcceleration: its P / rho^2, R_a and viscous velocities
+    // (viscousVelocity_[a] is the fluid particle's velocity then).
+    const AccelerationInputs<Dim> in{set_, search_, viscousVelocity_, pOverRho2_, tensileR_, eta2_};
+    return models::withViscosity(viscosity_, [&](const auto& viscosity) {
+        const auto t =
+            wcsph::pairTerms(in, W_, viscosity, tensile_, tensile_.enabled(), set_.position[a],
+                             viscousVelocity_[a], set_.density[a], pOverRho2_[a], tensileR_[a], b);
+        return typename postprocessing::Physics<Dim>::PairAcceleration{t.pressure, t.viscous};
+    });
 }
 
 template <int Dim, class Kernel>

@@ -89,6 +89,9 @@ private:
     void updateWalls(double t, double dt);
     void computeAcceleration();
     void solveViscosity(double dt);
+    /// Neighbour b's term in dv_a/dt as the last computeAcceleration had it (forces).
+    typename postprocessing::Physics<Dim>::PairAcceleration pairAcceleration(std::size_t a,
+                                                                             std::size_t b) const;
     // integrator arkode
     void advanceArkode(double dt, double newTime);
     void putInCellOrder();

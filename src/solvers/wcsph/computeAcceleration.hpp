@@ -32,6 +32,37 @@ struct AccelerationInputs {
     double eta2;                             ///< [m^2]
 };
 
+/// The two parts of neighbour b's term in dv_a/dt, and its viscous rate.
+template <int Dim>
+struct PairTerms {
+    Eigen::Matrix<double, Dim, 1> pressure; ///< Eq. 3-13 with the tensile term [m/s^2]
+    Eigen::Matrix<double, Dim, 1> viscous;  ///< the viscosity model's pair term [m/s^2]
+    double rate;                            ///< |v_ab . r_ab| / (r_ab^2 + eta^2) [1/s]
+};
+
+/// Neighbour b's term in dv_a/dt, for fluid particle a at xa with viscous velocity va, density
+/// rhoa, P_a / rho_a^2 = pa and R_a = Ra: what computeAcceleration sums over b, and what the
+/// forces function object sums over a wall's particles.
+template <int Dim, class Kernel, class Viscosity>
+PairTerms<Dim>
+pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& viscosity,
+          const models::MonaghanTensileCorrection& tensile, bool withTensile,
+          const Eigen::Matrix<double, Dim, 1>& xa, const Eigen::Matrix<double, Dim, 1>& va,
+          double rhoa, double pa, double Ra, std::size_t b) {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    const auto& set = in.set;
+    const Vec rab = in.search.separation(xa, set.position[b]);
+    const double r2 = rab.squaredNorm();
+    const double r = std::sqrt(r2);
+    const Vec gradW = W.F(r) * rab;
+    const double mb = set.mass[b];
+    const double tension = withTensile ? tensile.pairTerm(Ra, in.tensileR[b], W.W(r)) : 0.0;
+    const Vec vab = va - in.viscousVelocity[b];
+    return {models::SymmetricPressureGradient::pair(mb, pa, in.pOverRho2[b], tension, gradW),
+            viscosity.pair(mb, rhoa, set.density[b], rab, r2, vab, gradW),
+            std::abs(vab.dot(rab)) / (r2 + in.eta2)};
+}
+
 template <int Dim, class Kernel, class Viscosity>
 double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
                            const Viscosity& viscosity,
@@ -56,16 +87,11 @@ double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
         const double Ra = in.tensileR[a];
         Vec acc = gravity;
         for (const auto b : in.search.neighbours(a)) {
-            const Vec rab = in.search.separation(xa, set.position[b]);
-            const double r2 = rab.squaredNorm();
-            const double r = std::sqrt(r2);
-            const Vec gradW = W.F(r) * rab;
-            const double mb = set.mass[b];
-            const double tension = withTensile ? tensile.pairTerm(Ra, in.tensileR[b], W.W(r)) : 0.0;
-            acc += models::SymmetricPressureGradient::pair(mb, pa, in.pOverRho2[b], tension, gradW);
-            const Vec vab = va - in.viscousVelocity[b];
-            acc += viscosity.pair(mb, rhoa, set.density[b], rab, r2, vab, gradW);
-            maxRate = std::max(maxRate, std::abs(vab.dot(rab)) / (r2 + in.eta2));
+            const auto t = pairTerms(in, W, viscosity, tensile, withTensile, xa, va, rhoa, pa, Ra,
+                                     static_cast<std::size_t>(b));
+            acc += t.pressure;
+            acc += t.viscous;
+            maxRate = std::max(maxRate, t.rate);
         }
         acceleration[a] = acc;
     }
