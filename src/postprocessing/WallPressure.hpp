@@ -22,6 +22,7 @@
 //       radius: 0.0045            # sensor radius [m]; default dx
 //       writeInterval: 0.0005
 
+#include "models/boundary/AdamiWall.hpp"
 #include "postprocessing/FunctionObject.hpp"
 
 #include <Eigen/Geometry>
@@ -96,7 +97,7 @@ public:
                     sumRhoR += (w * c.set.density[f]) * r;
                 });
                 if (sumW > 0.0) {
-                    sum += (sumP + c.physics.gravity.dot(sumRhoR)) / sumW;
+                    sum += models::adamiPressure(sumP, c.physics.gravity.dot(sumRhoR), sumW);
                     ++samples;
                 }
             }

@@ -22,6 +22,21 @@
 
 namespace sluice::models {
 
+/// Adami's extrapolated wall pressure [sum_f p_f W_wf + (g - a_w) . sum_f rho_f r_wf W_wf] /
+/// sum_f W_wf from its sums (`gravityTerm` the second one), 0 with no fluid near [Pa]. The one
+/// place of this equation: the wall treatment, IISPH's walls and the wallPressure sensors.
+inline double adamiPressure(double sumPW, double gravityTerm, double sumW) {
+    return sumW > 0.0 ? (sumPW + gravityTerm) / sumW : 0.0;
+}
+
+/// Adami's no-slip wall velocity 2 u_w - sum_f W_wf v_f / sum_f W_wf from u_w, sum_f W_wf v_f
+/// and sum_f W_wf: the fluid's velocity mirrored through the wall (u_w with no fluid near).
+/// (The implicit viscous solve applies the same mirror as an operator on v^{n+1}.)
+template <class Vec>
+Vec adamiVelocity(const Vec& wallVelocity, const Vec& sumWv, double sumW) {
+    return sumW > 0.0 ? Vec(2.0 * wallVelocity - sumWv / sumW) : wallVelocity;
+}
+
 /// The kernel-weighted sums of Adami's extrapolation for wall particle w over its fluid
 /// neighbours f: sum W_wf, sum p_f W_wf, sum rho_f r_wf W_wf and sum v_f W_wf (v_f from
 /// `velocity`, the fluid's entries of WallState::viscousVelocity).
@@ -35,7 +50,7 @@ struct AdamiSums {
 
     /// p_w of a wall that does not accelerate (0 where no fluid is near).
     double wallPressure(const Vec& gravity) const {
-        return W > 0.0 ? (pressure + gravity.dot(densityOffset)) / W : 0.0;
+        return adamiPressure(pressure, gravity.dot(densityOffset), W);
     }
 };
 
@@ -79,7 +94,7 @@ public:
                 const double p = sums.wallPressure(g);
                 set.pressure[w] = p;
                 set.density[w] = s.eos.density(p);
-                s.viscousVelocity[w] = 2.0 * set.velocity[w] - sums.velocity / sums.W;
+                s.viscousVelocity[w] = adamiVelocity(set.velocity[w], sums.velocity, sums.W);
             } else {
                 set.pressure[w] = 0.0;
                 set.density[w] = s.eos.restDensity();

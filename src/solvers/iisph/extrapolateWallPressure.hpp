@@ -13,6 +13,7 @@
 // The parts that do not depend on the pressures, sum_f W_wf and the gravity term, are taken
 // once per step (WallExtrapolation).
 
+#include "models/boundary/AdamiWall.hpp"
 #include "solvers/iisph/PairKernels.hpp"
 
 #include <algorithm>
@@ -76,7 +77,7 @@ void extrapolateWallPressure(const particles::ParticleSet<Dim>& set,
         for (std::size_t j = 0; j < list.size(); ++j) {
             sumP += pressure[list[j]] * weights[j];
         }
-        pressure[w] = std::max(0.0, (sumP + e.hydrostatic[w]) / e.sumW[w]);
+        pressure[w] = std::max(0.0, models::adamiPressure(sumP, e.hydrostatic[w], e.sumW[w]));
     }
 }
 

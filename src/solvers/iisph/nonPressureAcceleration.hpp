@@ -10,6 +10,7 @@
 // with the pair kernels of the step (PairKernels.hpp) and the wall weights' sums
 // (WallExtrapolation).
 
+#include "models/boundary/AdamiWall.hpp"
 #include "solvers/iisph/PairKernels.hpp"
 #include "solvers/iisph/extrapolateWallPressure.hpp"
 
@@ -39,8 +40,7 @@ void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
         for (std::size_t j = 0; j < list.size(); ++j) {
             sumV += weights[j] * set.velocity[list[j]];
         }
-        viscousVelocity[w] = walls.sumW[w] > 0.0 ? Vec(2.0 * set.velocity[w] - sumV / walls.sumW[w])
-                                                 : set.velocity[w];
+        viscousVelocity[w] = models::adamiVelocity(set.velocity[w], sumV, walls.sumW[w]);
     }
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {

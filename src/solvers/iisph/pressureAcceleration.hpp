@@ -7,16 +7,17 @@
 // walls taking the pressure extrapolateWallPressure gives them and rho_b = rho0. Walls get no
 // pressure acceleration. Used by every Jacobi sweep and by the final integration.
 
+#include "models/pressure/SymmetricPressureGradient.hpp"
 #include "solvers/iisph/PairKernels.hpp"
 
 #include <vector>
 
 namespace sluice::iisph {
 
-/// Neighbour b's term in a^p_i, p_i / rho_i^2 = pi.
+/// Neighbour b's term in a^p_i, p_i / rho_i^2 = pi: Eq. 3-13 without a tensile term.
 template <class Vec>
 Vec pressurePair(double mb, double pi, double pb, double rhob, const Vec& gradW) {
-    return -(mb * (pi + pb / (rhob * rhob))) * gradW;
+    return models::SymmetricPressureGradient::pair(mb, pi, pb / (rhob * rhob), 0.0, gradW);
 }
 
 template <int Dim>
