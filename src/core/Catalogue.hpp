@@ -11,6 +11,10 @@
 //   static constexpr const char* name;     the name a user writes ("morris", "wendlandC2")
 // and, where its family reads keys for it,
 //   static std::vector<std::string> keys(); the keys of its own in the family's sub-dictionary.
+// Families whose models are chosen per step (kernels, viscosity, density diffusion) dispatch
+// with visit() or a Variant, so the model inlines into the pair loops; families used through a
+// base class (wall treatments, function objects, shapes) take create<Base>(name, args...).
+// Lists are in alphabetical order where the names are listed to users in that order.
 //
 // Example:
 //   using Viscosities = core::Catalogue<MorrisViscosity, ClearyViscosity, NoViscosity>;
@@ -21,7 +25,6 @@
 
 #include "core/Dictionary.hpp"
 #include "core/Log.hpp"
-#include "core/Registry.hpp"
 #include "core/Strings.hpp"
 
 #include <algorithm>
@@ -32,6 +35,12 @@
 #include <vector>
 
 namespace sluice::core {
+
+/// Thrown for a name a catalogue does not know; the caller adds the file and line.
+class UnknownNameError : public std::invalid_argument {
+public:
+    using std::invalid_argument::invalid_argument;
+};
 
 template <class... Models>
 class Catalogue {
@@ -55,6 +64,15 @@ public:
             message += " (did you mean '" + suggestion + "'?)";
         }
         return message;
+    }
+
+    /// A new object of the model called `name`, Model(args...), for a family chosen at run time
+    /// through its base class (wall treatments, function objects, particleGen shapes).
+    template <class Base, class... Args>
+    static std::unique_ptr<Base> create(const std::string& name, Args&&... args) {
+        return visit(name, [&]<class Model>() -> std::unique_ptr<Base> {
+            return std::make_unique<Model>(std::forward<Args>(args)...);
+        });
     }
 
     /// Returns f.template operator()<Model>() for the model called `name`; an unknown name

@@ -10,6 +10,8 @@ namespace sluice::generation {
 
 class Box : public Shape {
 public:
+    static constexpr const char* name = "box";
+
     Box(const core::Dictionary& dict, int dimensions, double /*dx*/)
         : box_(readBox(dict, dimensions)) {
         dict.warnUnknownKeys({"min", "max"});

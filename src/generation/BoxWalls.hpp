@@ -15,6 +15,8 @@ namespace sluice::generation {
 
 class BoxWalls : public Shape {
 public:
+    static constexpr const char* name = "boxWalls";
+
     BoxWalls(const core::Dictionary& dict, int dimensions, double dx)
         : inner_(readBox(dict, dimensions))
         , outer_(inner_) {
@@ -22,10 +24,10 @@ public:
         const int layers = dict.getOr<int>("layers", 3, core::positive<int>());
         const std::array<std::string, 6> faces{"xmin", "xmax", "ymin", "ymax", "zmin", "zmax"};
         std::array<bool, 6> open{};
-        for (const auto& name : dict.getStringListOr("open", {})) {
+        for (const auto& face : dict.getStringListOr("open", {})) {
             bool known = false;
             for (int f = 0; f < 2 * dimensions; ++f) {
-                if (name == faces[f]) {
+                if (face == faces[f]) {
                     open[f] = known = true;
                 }
             }
@@ -34,7 +36,7 @@ public:
                                           std::string(dimensions == 2 ? "xmin, xmax, ymin, ymax"
                                                                       : "xmin, xmax, ymin, ymax, "
                                                                         "zmin, zmax") +
-                                          ", found '" + name + "'");
+                                          ", found '" + face + "'");
             }
         }
         const double thickness = layers * dx;

@@ -10,6 +10,8 @@ namespace sluice::generation {
 
 class Circle : public Shape {
 public:
+    static constexpr const char* name = "circle";
+
     Circle(const core::Dictionary& dict, int dimensions, double /*dx*/) {
         requireDimensions(dict, dimensions, 2, "circle", "cylinder or sphere");
         dict.warnUnknownKeys({"centre", "radius"});

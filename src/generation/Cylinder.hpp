@@ -11,6 +11,8 @@ namespace sluice::generation {
 
 class Cylinder : public Shape {
 public:
+    static constexpr const char* name = "cylinder";
+
     Cylinder(const core::Dictionary& dict, int dimensions, double /*dx*/) {
         requireDimensions(dict, dimensions, 3, "cylinder", "circle");
         dict.warnUnknownKeys({"start", "end", "radius"});

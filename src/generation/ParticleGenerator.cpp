@@ -1,7 +1,7 @@
 #include "ParticleGenerator.hpp"
 #include "models/boundary/WallMotion.hpp"
 
-#include "generation/Shape.hpp"
+#include "generation/Shapes.hpp"
 #include "models/eos/TaitEquationOfState.hpp"
 
 #include <algorithm>
@@ -19,11 +19,11 @@ const std::vector<std::string> regionKeys{
 
 /// The one shape key of a region; unknown keys that could be a misspelt shape are errors.
 std::string shapeKey(const core::Dictionary& region, const std::string& name) {
-    const auto& shapes = shapeRegistry();
+    using Shapes = ShapeCatalogue;
     std::vector<std::string> found;
     std::vector<std::string> unknown;
     for (const auto& key : region.keys()) {
-        if (shapes.contains(key)) {
+        if (Shapes::contains(key)) {
             found.push_back(key);
         } else if (std::find(regionKeys.begin(), regionKeys.end(), key) == regionKeys.end()) {
             unknown.push_back(key);
@@ -32,11 +32,12 @@ std::string shapeKey(const core::Dictionary& region, const std::string& name) {
     if (found.empty()) {
         if (!unknown.empty()) {
             region.failWith(unknown.front(),
-                            "region '" + name + "': " + shapes.unknownNameMessage(unknown.front()));
+                            "region '" + name +
+                                "': " + Shapes::unknownNameMessage("shape", unknown.front()));
         }
         throw core::InputError(region.file(), region.line(), region.path(),
                                "region '" + name + "' has no shape; give one of " +
-                                   core::joinNames(shapes.names()));
+                                   core::joinNames(Shapes::names()));
     }
     if (found.size() > 1) {
         region.failWith(found[1], "region '" + name + "' has two shapes, '" + found[0] + "' and '" +
@@ -124,7 +125,8 @@ GeneratedParticles<Dim> generateParticles(const core::Dictionary& particleDict,
                                                "' is of kind " + kindName);
         }
         const std::string shapeName = shapeKey(region, name);
-        const auto shape = shapeRegistry().create(shapeName, region.subDict(shapeName), Dim, dx);
+        const auto shape =
+            ShapeCatalogue::create<Shape>(shapeName, region.subDict(shapeName), Dim, dx);
 
         const Eigen::AlignedBox3d b = shape->bounds();
         const auto first = [dx](double lo) {

@@ -21,9 +21,9 @@
 //       kind: wall
 //       boxWalls: {min: [0, 0], max: [4, 3], layers: 3, open: [ymax]}
 
-#include "io/ParticleFile.hpp"
 #include "core/Dictionary.hpp"
 #include "io/FluidProperties.hpp"
+#include "io/ParticleFile.hpp"
 #include "io/SphDict.hpp"
 #include "particles/ParticleSet.hpp"
 

@@ -1,9 +1,9 @@
 #pragma once
 // Shape: a region of space that particleGen fills with lattice sites. Each shape reads its own
-// sub-dictionary of system/particleDict; shapes are chosen by name through shapeRegistry().
+// sub-dictionary of system/particleDict; shapes are chosen by name through ShapeCatalogue
+// (Shapes.hpp).
 
 #include "core/Dictionary.hpp"
-#include "core/Registry.hpp"
 
 #include <Eigen/Geometry>
 
@@ -17,12 +17,6 @@ public:
     /// A box holding every site the shape contains.
     virtual Eigen::AlignedBox3d bounds() const = 0;
 };
-
-/// Factories take the shape's dictionary, the case's dimensions and the particle spacing [m].
-using ShapeRegistry = core::Registry<Shape, const core::Dictionary&, int, double>;
-
-/// Every shape particleGen knows: box, boxWalls, circle, cylinder, sphere.
-const ShapeRegistry& shapeRegistry();
 
 /// Reads `min` and `max` of a box-like dictionary, checking min < max in every direction.
 Eigen::AlignedBox3d readBox(const core::Dictionary& dict, int dimensions);

@@ -1,32 +1,8 @@
-#include "generation/Box.hpp"
-#include "generation/BoxWalls.hpp"
-#include "generation/Circle.hpp"
-#include "generation/Cylinder.hpp"
-#include "generation/Sphere.hpp"
+#include "generation/Shape.hpp"
+
+#include "core/InputError.hpp"
 
 namespace sluice::generation {
-
-namespace {
-template <class S>
-ShapeRegistry::Factory factory() {
-    return [](const core::Dictionary& d, int dim, double dx) {
-        return std::make_unique<S>(d, dim, dx);
-    };
-}
-} // namespace
-
-const ShapeRegistry& shapeRegistry() {
-    static const ShapeRegistry registry = [] {
-        ShapeRegistry r("shape");
-        r.add("box", factory<Box>());
-        r.add("boxWalls", factory<BoxWalls>());
-        r.add("circle", factory<Circle>());
-        r.add("cylinder", factory<Cylinder>());
-        r.add("sphere", factory<Sphere>());
-        return r;
-    }();
-    return registry;
-}
 
 Eigen::AlignedBox3d readBox(const core::Dictionary& dict, int dimensions) {
     const Eigen::Vector3d min = dict.getVector("min", dimensions);

@@ -10,6 +10,8 @@ namespace sluice::generation {
 
 class Sphere : public Shape {
 public:
+    static constexpr const char* name = "sphere";
+
     Sphere(const core::Dictionary& dict, int dimensions, double /*dx*/) {
         requireDimensions(dict, dimensions, 3, "sphere", "circle");
         dict.warnUnknownKeys({"centre", "radius"});

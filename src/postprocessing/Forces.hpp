@@ -27,20 +27,21 @@ namespace sluice::postprocessing {
 template <int Dim>
 class Forces final : public FunctionObject<Dim> {
 public:
+    static constexpr const char* name = "forces";
     using Vec = Eigen::Matrix<double, Dim, 1>;
 
     explicit Forces(const Setup<Dim>& s) {
         s.dict.warnUnknownKeys({"type", "writeInterval", "region"});
-        const auto name = s.dict.template get<std::string>("region");
+        const auto regionName = s.dict.template get<std::string>("region");
         std::string names;
         for (const auto& r : s.regions) {
             names += (names.empty() ? "" : ", ") + r.name;
-            if (r.name == name) {
+            if (r.name == regionName) {
                 region_ = r;
             }
         }
         if (region_.name.empty()) {
-            s.dict.failWith("region", "unknown region '" + name + "'; the particles' regions: " +
+            s.dict.failWith("region", "unknown region '" + regionName + "'; the particles' regions: " +
                                           (names.empty() ? "none recorded (regenerate the "
                                                            "particles with particleGen)"
                                                          : names));

@@ -26,6 +26,7 @@ namespace sluice::postprocessing {
 template <int Dim>
 class FreeSurfaceGauge final : public FunctionObject<Dim> {
 public:
+    static constexpr const char* name = "freeSurfaceGauge";
     using Vec = Eigen::Matrix<double, Dim, 1>;
 
     explicit FreeSurfaceGauge(const Setup<Dim>& s)

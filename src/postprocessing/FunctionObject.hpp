@@ -11,7 +11,6 @@
 //   summary           Summary.hpp           kinetic energy, mass, density error, particle count
 
 #include "core/Dictionary.hpp"
-#include "core/Registry.hpp"
 #include "io/ParticleFile.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
@@ -84,13 +83,6 @@ public:
     /// Whether evaluate() queries FieldContext::search (which is then built for it).
     virtual bool needsSearch() const { return true; }
 };
-
-template <int Dim>
-using FunctionObjectRegistry = core::Registry<FunctionObject<Dim>, const Setup<Dim>&>;
-
-/// The function object types by name.
-template <int Dim>
-const FunctionObjectRegistry<Dim>& functionObjectTypes();
 
 /// "(x y z)" of a point, for headers (z = 0 in 2D).
 template <int Dim>

@@ -3,12 +3,7 @@
 #include "core/InputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
-#include "postprocessing/Forces.hpp"
-#include "postprocessing/FreeSurfaceGauge.hpp"
-#include "postprocessing/Probes.hpp"
-#include "postprocessing/Summary.hpp"
-#include "postprocessing/SurgeFront.hpp"
-#include "postprocessing/WallPressure.hpp"
+#include "postprocessing/FunctionObjectTypes.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -17,24 +12,6 @@
 namespace sluice::postprocessing {
 
 namespace fs = std::filesystem;
-
-template <int Dim>
-const FunctionObjectRegistry<Dim>& functionObjectTypes() {
-    static const FunctionObjectRegistry<Dim> registry = [] {
-        FunctionObjectRegistry<Dim> r("function object type");
-        r.add("probes", [](const Setup<Dim>& s) { return std::make_unique<Probes<Dim>>(s); });
-        r.add("wallPressure",
-              [](const Setup<Dim>& s) { return std::make_unique<WallPressure<Dim>>(s); });
-        r.add("freeSurfaceGauge",
-              [](const Setup<Dim>& s) { return std::make_unique<FreeSurfaceGauge<Dim>>(s); });
-        r.add("surgeFront",
-              [](const Setup<Dim>& s) { return std::make_unique<SurgeFront<Dim>>(s); });
-        r.add("forces", [](const Setup<Dim>& s) { return std::make_unique<Forces<Dim>>(s); });
-        r.add("summary", [](const Setup<Dim>& s) { return std::make_unique<Summary<Dim>>(s); });
-        return r;
-    }();
-    return registry;
-}
 
 namespace {
 
@@ -82,16 +59,17 @@ FunctionObjects<Dim>::FunctionObjects(const core::Dictionary& functions, double 
                                       const std::optional<particles::PeriodicDomain<Dim>>& domain)
     : physics_(std::move(physics))
     , search_(physics_.supportRadius, domain) {
-    const auto& types = functionObjectTypes<Dim>();
+    using Types = FunctionObjectCatalogue<Dim>;
     for (const auto& name : functions.keys()) {
         const auto d = functions.subDict(name);
         const auto type = d.template get<std::string>("type");
-        if (!types.contains(type)) {
-            d.failWith("type", types.unknownNameMessage(type));
+        if (!Types::contains(type)) {
+            d.failWith("type", Types::unknownNameMessage("function object type", type));
         }
         Entry e;
         e.name = name;
-        e.object = types.create(type, Setup<Dim>{d, regions, physics_});
+        e.object =
+            Types::template create<FunctionObject<Dim>>(type, Setup<Dim>{d, regions, physics_});
         e.interval = d.template getOr<double>("writeInterval", 0.0, core::positive<double>());
         e.lastIndex = e.interval > 0.0 ? intervalIndex(startTime, e.interval) : 0;
         entries_.push_back(std::move(e));
@@ -172,7 +150,5 @@ void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& 
 
 template class FunctionObjects<2>;
 template class FunctionObjects<3>;
-template const FunctionObjectRegistry<2>& functionObjectTypes<2>();
-template const FunctionObjectRegistry<3>& functionObjectTypes<3>();
 
 } // namespace sluice::postprocessing

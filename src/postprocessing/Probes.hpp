@@ -26,6 +26,7 @@ namespace sluice::postprocessing {
 template <int Dim>
 class Probes final : public FunctionObject<Dim> {
 public:
+    static constexpr const char* name = "probes";
     using Vec = Eigen::Matrix<double, Dim, 1>;
 
     explicit Probes(const Setup<Dim>& s)

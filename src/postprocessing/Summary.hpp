@@ -20,6 +20,7 @@ namespace sluice::postprocessing {
 template <int Dim>
 class Summary final : public FunctionObject<Dim> {
 public:
+    static constexpr const char* name = "summary";
     explicit Summary(const Setup<Dim>& s) { s.dict.warnUnknownKeys({"type", "writeInterval"}); }
 
     bool needsSearch() const override { return false; }

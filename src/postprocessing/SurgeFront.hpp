@@ -24,6 +24,7 @@ namespace sluice::postprocessing {
 template <int Dim>
 class SurgeFront final : public FunctionObject<Dim> {
 public:
+    static constexpr const char* name = "surgeFront";
     using Vec = Eigen::Matrix<double, Dim, 1>;
 
     explicit SurgeFront(const Setup<Dim>& s) {

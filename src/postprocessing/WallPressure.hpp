@@ -36,6 +36,7 @@ namespace sluice::postprocessing {
 template <int Dim>
 class WallPressure final : public FunctionObject<Dim> {
 public:
+    static constexpr const char* name = "wallPressure";
     using Vec = Eigen::Matrix<double, Dim, 1>;
 
     explicit WallPressure(const Setup<Dim>& s)

@@ -78,6 +78,8 @@ adamiSums(const particles::ParticleSet<Dim>& set, const particles::NeighbourSear
 template <int Dim, class Kernel>
 class AdamiWall final : public WallTreatment<Dim, Kernel> {
 public:
+    static constexpr const char* name = "adami";
+
     void update(WallState<Dim>& s, const Kernel& W) const override {
         auto& set = s.particles;
         const auto n = static_cast<std::ptrdiff_t>(set.size());

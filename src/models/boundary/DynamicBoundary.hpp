@@ -27,6 +27,8 @@ namespace sluice::models {
 template <int Dim, class Kernel>
 class DynamicBoundary final : public WallTreatment<Dim, Kernel> {
 public:
+    static constexpr const char* name = "dynamic";
+
     void update(WallState<Dim>& s, const Kernel& W) const override {
         using Vec = Eigen::Matrix<double, Dim, 1>;
         auto& set = s.particles;

@@ -5,12 +5,12 @@
 // like a fluid particle's) and its viscousVelocity (the velocity the viscous terms 3-19/3-20
 // see, for no-slip). Wall particles never move with the fluid.
 //
-// Treatments are chosen by name with boundary.type (wallTreatments() in WallTreatments.hpp):
+// Treatments are chosen by name with boundary.type (WallTreatmentCatalogue in
+// WallTreatments.hpp):
 //   adami    generalised wall boundary of Adami, Hu & Adams (2012), the WCSPH default
 //   dynamic  dynamic boundary particles of Crespo, Gomez-Gesteira & Dalrymple (2007), as in
 //            DualSPHysics
 
-#include "core/Registry.hpp"
 #include "models/eos/TaitEquationOfState.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
@@ -39,8 +39,5 @@ public:
     virtual ~WallTreatment() = default;
     virtual void update(WallState<Dim>& state, const Kernel& W) const = 0;
 };
-
-template <int Dim, class Kernel>
-using WallTreatmentRegistry = core::Registry<WallTreatment<Dim, Kernel>>;
 
 } // namespace sluice::models

@@ -1,24 +1,15 @@
 #pragma once
-// The wall treatments by name, for boundary.type (see WallTreatment.hpp).
+// The wall-treatment catalogue, for boundary.type (see WallTreatment.hpp): adding a treatment
+// is its file plus one entry here.
 
+#include "core/Catalogue.hpp"
 #include "models/boundary/AdamiWall.hpp"
 #include "models/boundary/DynamicBoundary.hpp"
 
 namespace sluice::models {
 
-/// Every wall treatment, by name.
 template <int Dim, class Kernel>
-const WallTreatmentRegistry<Dim, Kernel>& wallTreatments();
-
-template <int Dim, class Kernel>
-const WallTreatmentRegistry<Dim, Kernel>& wallTreatments() {
-    static const WallTreatmentRegistry<Dim, Kernel> registry = [] {
-        WallTreatmentRegistry<Dim, Kernel> r("boundary type");
-        r.add("adami", [] { return std::make_unique<AdamiWall<Dim, Kernel>>(); });
-        r.add("dynamic", [] { return std::make_unique<DynamicBoundary<Dim, Kernel>>(); });
-        return r;
-    }();
-    return registry;
-}
+using WallTreatmentCatalogue =
+    core::Catalogue<AdamiWall<Dim, Kernel>, DynamicBoundary<Dim, Kernel>>;
 
 } // namespace sluice::models

@@ -100,12 +100,12 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::createWalls(const solvers::CaseData<Dim>& data) {
     const auto& sph = data.sph;
     wallType_ = sph.boundaryType.value_or("adami");
-    const auto& registry = models::wallTreatments<Dim, Kernel>();
-    if (!registry.contains(wallType_)) {
+    using Walls = models::WallTreatmentCatalogue<Dim, Kernel>;
+    if (!Walls::contains(wallType_)) {
         throw core::InputError(sph.file, sph.boundaryLine, "boundary.type",
-                               registry.unknownNameMessage(wallType_));
+                               Walls::unknownNameMessage("boundary type", wallType_));
     }
-    walls_ = registry.create(wallType_);
+    walls_ = Walls::template create<models::WallTreatment<Dim, Kernel>>(wallType_);
     motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
                                                   data.start.extras.regions);
     mirroredWalls_ = wallType_ == "adami";

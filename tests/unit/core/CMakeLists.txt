@@ -1,1 +1,1 @@
-sluice_unit_test(core test_Dictionary.cpp test_Registry.cpp test_Time.cpp)
+sluice_unit_test(core test_Dictionary.cpp test_Catalogue.cpp test_Time.cpp)

@@ -3,6 +3,7 @@
 // ahead of the body; summary adds up what it should; an unknown type lists the valid ones.
 
 #include "kernels/WendlandC2.hpp"
+#include "postprocessing/FunctionObjectTypes.hpp"
 #include "postprocessing/FunctionObjects.hpp"
 #include "postprocessing/Probes.hpp"
 #include "postprocessing/Summary.hpp"
@@ -90,9 +91,9 @@ TEST(Summary, AddsUpMassAndKineticEnergy) {
 }
 
 TEST(FunctionObjectTypes, AnUnknownTypeListsTheValidOnes) {
-    const auto& types = functionObjectTypes<2>();
-    EXPECT_TRUE(types.contains("probes"));
-    const std::string message = types.unknownNameMessage("probe");
+    using Types = FunctionObjectCatalogue<2>;
+    EXPECT_TRUE(Types::contains("probes"));
+    const std::string message = Types::unknownNameMessage("function object type", "probe");
     EXPECT_NE(message.find("forces, freeSurfaceGauge, probes, summary, surgeFront, wallPressure"),
               std::string::npos)
         << message;
