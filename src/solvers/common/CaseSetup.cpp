@@ -4,6 +4,7 @@
 #include "core/Log.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
+#include "kernels/Kernels.hpp"
 
 #include <limits>
 
@@ -50,6 +51,50 @@ io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
 }
 
 namespace {
+
+/// system/sphDict's `domain` must hold the fluid of the start time, and each periodic
+/// direction must be at least 3 kernel support radii long (the neighbour search's minimum
+/// image).
+template <int Dim>
+void checkDomain(const CaseData<Dim>& c) {
+    if (!c.sph.domain) {
+        return;
+    }
+    const auto& d = *c.sph.domain;
+    const auto domain = c.sph.section("domain");
+    const double support = c.sph.kernel.smoothingLengthRatio * c.particleSpacing *
+                           kernels::supportFactor(c.sph.kernel.type);
+    for (int k = 0; k < Dim; ++k) {
+        if (d.periodic[k] && d.max[k] - d.min[k] < 3.0 * support) {
+            domain.failWith("max", "a periodic direction must be at least 3 kernel support radii "
+                                   "long (" +
+                                       core::formatNumber(3.0 * support) + " m here), found " +
+                                       core::formatNumber(d.max[k] - d.min[k]) + " m");
+        }
+    }
+    const auto& set = c.start.particles;
+    std::size_t outside = 0, first = 0;
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        bool in = true;
+        for (int k = 0; k < Dim; ++k) {
+            in = in && set.position[i][k] >= d.min[k] && set.position[i][k] <= d.max[k];
+        }
+        if (set.kindOf(i) == particles::Kind::fluid && !in) {
+            first = outside++ == 0 ? i : first;
+        }
+    }
+    if (outside > 0) {
+        std::string where;
+        for (int k = 0; k < Dim; ++k) {
+            where += (k ? ", " : "") + core::formatNumber(set.position[first][k]);
+        }
+        domain.failWith("max", "the domain leaves out " + std::to_string(outside) +
+                                   " fluid particles of " + c.startFile.string() +
+                                   ", the first (id " + std::to_string(set.id[first]) + ") at (" +
+                                   where + ") m; domain.min " + domain.found("min") + ", max " +
+                                   domain.found("max"));
+    }
+}
 
 /// The sound speed: from the restart file (so a restart continues exactly), a number, or auto
 /// (io::autoSoundSpeed from the fluid's height and speed), with the reason for the log.
@@ -129,6 +174,7 @@ CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
                                    " records no particleSpacing; give particleSpacing in sphDict");
     }
 
+    checkDomain(c);
     settleSoundSpeed(c);
     return c;
 }

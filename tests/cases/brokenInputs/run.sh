@@ -391,6 +391,15 @@ broken artificialViscosityNegativeAlpha wcsphSolver system/sphDict 11 "key 'visc
   model: artificial
   alpha: -0.1")
 
+broken domainLeavesOutFluid wcsphSolver system/sphDict 11 "key 'domain.max': the domain leaves out 100 fluid particles of ./0/particles.vtp, the first (id " < <(solverDict "domain:
+  min: [0, 0]
+  max: [0.05, 0.3]")
+
+broken periodicDomainTooShort checkCase system/sphDict 11 "key 'domain.max': a periodic direction must be at least 3 kernel support radii long (0.078 m here), found 0.05 m" < <(solverDict "domain:
+  min: [0, 0]
+  max: [0.05, 0.3]
+  periodic: [x]")
+
 broken solverZeroPressureDegree wcsphSolver system/sphDict 10 "expected a positive number, found '0'" < <(solverDict "equationOfState:
   pressureDegree: 0")
 
