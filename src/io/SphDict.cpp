@@ -4,6 +4,7 @@
 #include "integration/ArkodeMethods.hpp"
 #include "kernels/Kernels.hpp"
 #include "models/corrections/DensityDiffusion.hpp"
+#include "models/corrections/ParticleShifting.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
 
 namespace sluice::io {
@@ -133,22 +134,10 @@ SphDict readSphDict(const std::filesystem::path& file) {
                                          std::to_string(p.maxIterations) + ")");
     }
 
-    const auto shifting = dict.subDictOrEmpty("particleShifting");
-    shifting.warnUnknownKeys({"model", "coefficient", "surfaceThreshold", "nearSurfaceThreshold"});
-    auto& shift = s.particleShifting;
-    shift.model = shifting.getChoiceOr("model", {"sun", "none"}, shift.model);
-    shift.coefficient =
-        shifting.getOr<double>("coefficient", shift.coefficient, core::positive<double>());
-    shift.surfaceThreshold = shifting.getOr<double>("surfaceThreshold", shift.surfaceThreshold,
-                                                    core::inOpenRange(0.0, 1.0));
-    shift.nearSurfaceThreshold = shifting.getOr<double>(
-        "nearSurfaceThreshold", shift.nearSurfaceThreshold, core::inOpenRange(0.0, 1.0));
-    if (shift.nearSurfaceThreshold < shift.surfaceThreshold) {
-        shifting.failWith("nearSurfaceThreshold",
-                          "expected at least surfaceThreshold " +
-                              core::formatNumber(shift.surfaceThreshold) + ", found " +
-                              core::formatNumber(shift.nearSurfaceThreshold));
-    }
+    // The model's own keys are the model's (models::createShifting, at the solver's set-up).
+    s.particleShifting.model =
+        dict.subDictOrEmpty("particleShifting")
+            .getChoiceOr("model", models::ShiftingCatalogue::names(), s.particleShifting.model);
 
     const auto diffusion = dict.subDictOrEmpty("densityDiffusion");
     diffusion.warnUnknownKeys({"model", "delta"});

@@ -67,11 +67,9 @@ struct SphDict {
         double relativeTolerance = 1e-4; ///< freeSurface false: GMRES's residual over the source
     } pressureSolver;
 
+    /// The model's own keys it reads itself (models/corrections/ParticleShifting.hpp).
     struct ParticleShifting {
-        std::string model = "none";     ///< none | sun (models/corrections/SunParticleShifting.hpp)
-        double coefficient = 1.0;       ///< C of the shift (Sun et al.'s CFL)
-        double surfaceThreshold = 0.55; ///< lambda below which a particle is on the surface
-        double nearSurfaceThreshold = 0.9; ///< lambda below which it slides along the surface
+        std::string model = "none"; ///< a name of models::ShiftingCatalogue
     } particleShifting;
 
     struct DensityDiffusion {

@@ -36,6 +36,8 @@
 // simple procedures for a further improvement of the SPH scheme, Comput. Methods Appl. Mech.
 // Engrg. 315:25-49.
 
+#include "core/Dictionary.hpp"
+#include "core/Strings.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
 
@@ -43,6 +45,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace sluice::models {
@@ -59,8 +62,32 @@ public:
         double nearSurfaceThreshold = 0.9;
     };
 
+    static std::vector<std::string> keys() {
+        return {"coefficient", "surfaceThreshold", "nearSurfaceThreshold"};
+    }
+
+    /// Reads its keys of `particleShifting:`.
+    static SunParticleShifting fromDict(const core::Dictionary& d) {
+        Settings s;
+        s.coefficient = d.getOr<double>("coefficient", s.coefficient, core::positive<double>());
+        s.surfaceThreshold =
+            d.getOr<double>("surfaceThreshold", s.surfaceThreshold, core::inOpenRange(0.0, 1.0));
+        s.nearSurfaceThreshold = d.getOr<double>("nearSurfaceThreshold", s.nearSurfaceThreshold,
+                                                 core::inOpenRange(0.0, 1.0));
+        if (s.nearSurfaceThreshold < s.surfaceThreshold) {
+            d.failWith("nearSurfaceThreshold", "expected at least surfaceThreshold " +
+                                                   core::formatNumber(s.surfaceThreshold) +
+                                                   ", found " +
+                                                   core::formatNumber(s.nearSurfaceThreshold));
+        }
+        return SunParticleShifting(s);
+    }
+
     explicit SunParticleShifting(Settings s)
         : settings_(s) {}
+
+    /// C of the shift.
+    double coefficient() const { return settings_.coefficient; }
 
     /// What one shift did: the largest shift [m], and how many particles counted as surface
     /// (not shifted) and near-surface (shifted along the surface).

@@ -43,11 +43,7 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     refuseCombinations(sph);
     implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
                                                                    data.restarted, set_.size());
-    if (sph.particleShifting.model == "sun") {
-        shifting_.emplace(models::SunParticleShifting::Settings{
-            sph.particleShifting.coefficient, sph.particleShifting.surfaceThreshold,
-            sph.particleShifting.nearSurfaceThreshold});
-    }
+    shifting_ = models::createShifting(sph.section("particleShifting"));
     setUpPressureSolve(sph, log);
     viscousStepLimit_ = implicitViscosity_ ? std::numeric_limits<double>::max()
                                            : models::withViscosity(viscosity_, [&](const auto& v) {
@@ -123,7 +119,8 @@ void IisphSolver<Dim, Kernel>::setUpPressureSolve(const io::SphDict& sph, std::o
         projection_.emplace(sph.pressureSolver.relativeTolerance, sph.pressureSolver.maxIterations,
                             h_);
         // The shift's C Ma when the velocity CFL sets the step (Ma = courantNumber / 2).
-        const double shift = shifting_ ? sph.particleShifting.coefficient * courant_ / 2.0 : 0.0;
+        const double shift =
+            std::visit([](const auto& s) { return s.coefficient(); }, shifting_) * courant_ / 2.0;
         if (shift < models::SunParticleShifting::largestStableMach) {
             log << "Warning: " << sph.file
                 << ": pressureSolver.freeSurface: false has needed particle shifting at its cap "
@@ -302,7 +299,7 @@ void IisphSolver<Dim, Kernel>::integration(double dt) {
     if (implicitViscosity_) {
         solveViscosity(dt);
     }
-    if (shifting_) {
+    if (models::shifts(shifting_)) {
         shiftParticles(dt);
     }
     const solvers::StageTimer timer(stageTimes_.integration);
@@ -320,7 +317,11 @@ void IisphSolver<Dim, Kernel>::shiftParticles(double dt) {
     const solvers::StageTimer timer(stageTimes_.integration);
     // No sound speed: the shift's Mach number is the step's reach, U_max dt / (2h).
     const double maxSpeed = solvers::fluidReport(set_, rho0_).maxSpeed;
-    shifting_->shift(set_, search_, W_, dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
+    std::visit(
+        [&](const auto& s) {
+            s.shift(set_, search_, W_, dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
+        },
+        shifting_);
 }
 
 template <int Dim, class Kernel>

@@ -24,7 +24,7 @@
 #include "io/SphDict.hpp"
 #include "kernels/Kernels.hpp"
 #include "models/boundary/WallMotions.hpp"
-#include "models/corrections/SunParticleShifting.hpp"
+#include "models/corrections/ParticleShifting.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "postprocessing/FunctionObjects.hpp"
 #include "solvers/common/CaseSetup.hpp"
@@ -133,8 +133,8 @@ private:
     double time_ = 0.0;
     std::vector<io::RegionRange> regions_; ///< particleGen's regions, written with every state
     std::unique_ptr<postprocessing::FunctionObjects<Dim>> functions_; ///< system/sphDict functions
-    std::optional<models::WallMotions<Dim>> motions_;     ///< moving walls with a motion law
-    std::optional<models::SunParticleShifting> shifting_; ///< particleShifting: sun
+    std::optional<models::WallMotions<Dim>> motions_;       ///< moving walls with a motion law
+    models::ShiftingModel shifting_ = models::NoShifting{}; ///< particleShifting
     std::vector<Vec> shiftScratch_;
     void shiftParticles(double dt);
     std::vector<Vec> wallAcceleration_; ///< theirs, for Adami's pressure

@@ -48,11 +48,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , regions_(data.start.extras.regions) {
     const auto& sph = data.sph;
     refuseCombinations(sph);
-    if (sph.particleShifting.model == "sun") {
-        shifting_.emplace(models::SunParticleShifting::Settings{
-            sph.particleShifting.coefficient, sph.particleShifting.surfaceThreshold,
-            sph.particleShifting.nearSurfaceThreshold});
-    }
+    shifting_ = models::createShifting(sph.section("particleShifting"));
     if (sph.integrator.type == "arkode") {
         createArkode(data);
     }
@@ -265,7 +261,7 @@ void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
     if (implicitViscosity_) {
         solveViscosity(dt);
     }
-    if (shifting_) {
+    if (models::shifts(shifting_)) {
         shiftParticles(); // the lists of updateNeighbours still hold: no particle moved since
     }
     time_ = newTime;
@@ -336,7 +332,11 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::shiftParticles() {
     const solvers::StageTimer timer(stageTimes_.integration);
     const double maxSpeed = solvers::fluidReport(set_, eos_.restDensity()).maxSpeed;
-    shifting_->shift(set_, search_, W_, dx_, maxSpeed / eos_.soundSpeed(), scratchVec_);
+    std::visit(
+        [&](const auto& s) {
+            s.shift(set_, search_, W_, dx_, maxSpeed / eos_.soundSpeed(), scratchVec_);
+        },
+        shifting_);
 }
 
 template <int Dim, class Kernel>

@@ -22,7 +22,7 @@
 #include "kernels/Kernels.hpp"
 #include "models/boundary/WallMotions.hpp"
 #include "models/boundary/WallTreatment.hpp"
-#include "models/corrections/SunParticleShifting.hpp"
+#include "models/corrections/ParticleShifting.hpp"
 #include "models/eos/TaitEquationOfState.hpp"
 #include "models/pressure/MonaghanTensileCorrection.hpp"
 #include "particles/NeighbourSearch.hpp"
@@ -153,9 +153,9 @@ private:
     double time_ = 0.0;
     std::vector<io::RegionRange> regions_; ///< particleGen's regions, written with every state
     std::unique_ptr<postprocessing::FunctionObjects<Dim>> functions_; ///< system/sphDict functions
-    std::optional<models::WallMotions<Dim>> motions_;     ///< moving walls with a motion law
-    std::vector<Vec> wallAcceleration_;                   ///< theirs, for the wall treatment
-    std::optional<models::SunParticleShifting> shifting_; ///< particleShifting: sun
+    std::optional<models::WallMotions<Dim>> motions_;       ///< moving walls with a motion law
+    std::vector<Vec> wallAcceleration_;                     ///< theirs, for the wall treatment
+    models::ShiftingModel shifting_ = models::NoShifting{}; ///< particleShifting
     void shiftParticles();
     double maxViscousRate_ = 0.0;
     std::size_t fluidCount_ = 0;

@@ -1,0 +1,48 @@
+#pragma once
+// The particle-shifting catalogue, for particleShifting.model: each model reads its own keys of
+// `particleShifting:`, and a solver holds the one chosen as a ShiftingModel. Adding a model is
+// its file plus one entry in ShiftingCatalogue.
+//
+// Example specification (system/sphDict):
+//   particleShifting:
+//     model: sun          # sun | none (the default)
+
+#include "core/Catalogue.hpp"
+#include "models/corrections/SunParticleShifting.hpp"
+
+#include <variant>
+
+namespace sluice::models {
+
+/// particleShifting.model: none: the particles move with the flow alone.
+struct NoShifting {
+    static constexpr const char* name = "none";
+    static std::vector<std::string> keys() { return {}; }
+    static NoShifting fromDict(const core::Dictionary&) { return {}; }
+    double coefficient() const { return 0.0; }
+    template <int Dim, class Kernel>
+    SunParticleShifting::Result shift(particles::ParticleSet<Dim>&,
+                                      const particles::NeighbourSearch<Dim>&, const Kernel&, double,
+                                      double, std::vector<Eigen::Matrix<double, Dim, 1>>&) const {
+        return {};
+    }
+};
+
+using ShiftingCatalogue = core::Catalogue<SunParticleShifting, NoShifting>;
+using ShiftingModel = ShiftingCatalogue::Variant;
+
+/// The model `particleShifting:` chooses (file and lines kept), built from its own keys.
+inline ShiftingModel createShifting(const core::Dictionary& dict) {
+    const std::string name = dict.getChoiceOr("model", ShiftingCatalogue::names(), "none");
+    return ShiftingCatalogue::visit(name, [&]<class Model>() -> ShiftingModel {
+        ShiftingCatalogue::warnUnusedKeys<Model>(dict, {"model"});
+        return Model::fromDict(dict);
+    });
+}
+
+/// Whether the model moves particles at all.
+inline bool shifts(const ShiftingModel& model) {
+    return !std::holds_alternative<NoShifting>(model);
+}
+
+} // namespace sluice::models
