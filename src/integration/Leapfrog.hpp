@@ -1,5 +1,5 @@
 #pragma once
-// Time integration of the particle equations (formulation §2.2 and the decisions table).
+// Time integration of the particle equations (doc/theory.md §8).
 //
 // Density is integrated like a position and velocity like a momentum, so that the pair
 // (continuity, pressure gradient) is integrated by a Stoermer-Verlet / symplectic-Euler

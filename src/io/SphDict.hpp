@@ -1,7 +1,7 @@
 #pragma once
 // system/sphDict: method, models and time control, read and checked in one place so that every
 // application gives the same message for the same mistake. Keys and defaults are those of the
-// case format (../shared/docs/case-format.md, copied with comments to etc/caseDicts/sphDict).
+// case format (doc/case-format.md, with comments in etc/caseDicts/sphDict).
 
 #include "core/Dictionary.hpp"
 

@@ -1,5 +1,5 @@
 #pragma once
-// Cubic B-spline kernel (Monaghan & Lattanzio 1985), support 2h. Formulation §4.1.
+// Cubic B-spline kernel (Monaghan & Lattanzio 1985), support 2h. doc/theory.md §2.1.
 //
 //   W(q) = alpha_d * { 1 - 3/2 q^2 + 3/4 q^3   0 <= q < 1
 //                    { 1/4 (2 - q)^3           1 <= q < 2

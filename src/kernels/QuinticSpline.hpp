@@ -1,12 +1,12 @@
 #pragma once
-// Quintic B-spline kernel (Morris 1996; Morris, Fox & Zhu 1997), support 3h. Formulation §4.3.
+// Quintic B-spline kernel (Morris 1996; Morris, Fox & Zhu 1997), support 3h. doc/theory.md §2.3.
 //
 //   W(q) = alpha_d * { (3-q)^5 - 6(2-q)^5 + 15(1-q)^5   0 <= q < 1
 //                    { (3-q)^5 - 6(2-q)^5               1 <= q < 2
 //                    { (3-q)^5                          2 <= q < 3
 //                    { 0                                q >= 3,     q = r / h
 //   alpha_2 = 7 / (478 pi h^2),  alpha_3 = 1 / (120 pi h^3)                     [m^-d]
-//   (3 / (359 pi h^3), quoted in some texts, does not normalise: formulation §4.3.)
+//   (3 / (359 pi h^3), quoted in some texts, does not normalise: doc/theory.md §2.3.)
 //
 // Example specification (system/sphDict):
 //   kernel:

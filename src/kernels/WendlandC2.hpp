@@ -1,5 +1,5 @@
 #pragma once
-// Wendland C2 kernel (Wendland 1995), support 2h: the project's default kernel. Formulation §4.2.
+// Wendland C2 kernel (Wendland 1995), support 2h: the project's default kernel. doc/theory.md §2.2.
 //
 //   W(q) = alpha_d (1 - q/2)^4 (2q + 1),   0 <= q <= 2,   q = r / h
 //   dW/dq = -5 alpha_d q (1 - q/2)^3

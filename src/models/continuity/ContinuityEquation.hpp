@@ -1,5 +1,5 @@
 #pragma once
-// Continuity equation, seed Eq. 3-10 (formulation §2.1):
+// Continuity equation, seed Eq. 3-10 (doc/theory.md §3.1):
 //
 //   d rho_a / dt = sum_b m_b (v_a - v_b) . grad_a W_ab                       [kg/(m^3 s)]
 //

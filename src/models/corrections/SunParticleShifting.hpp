@@ -1,6 +1,6 @@
 #pragma once
 // Particle shifting of Sun, Colagrossi, Marrone, Antuono & Zhang (2017), the position
-// correction of delta+-SPH (formulation §8: the seed prefers position correction to the tensile
+// correction of delta+-SPH (doc/theory.md §9: the seed prefers position correction to the tensile
 // correction). After each step every fluid particle moves by
 //
 //   dr_a = -C Ma (2h)^2 sum_b [1 + R (W_ab / W(dx))^n] grad_a W_ab V_b,   V_b = m_b / rho_b,

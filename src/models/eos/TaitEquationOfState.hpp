@@ -1,5 +1,5 @@
 #pragma once
-// Tait (Cole) equation of state with background pressure, seed Eq. 3-12 (formulation §2.3):
+// Tait (Cole) equation of state with background pressure, seed Eq. 3-12 (doc/theory.md §4.1):
 //
 //   p = p_bg + (rho0 c0^2 / gamma) [ (rho / rho0)^gamma - 1 ]          [Pa]
 //

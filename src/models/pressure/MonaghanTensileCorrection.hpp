@@ -1,6 +1,6 @@
 #pragma once
 // Monaghan's (2000) artificial pressure against the tensile instability, seed Eq. 3-13..3-18
-// (formulation §2.4-2.8). It adds R_ab f_ab^n to the pressure term of Eq. 3-13:
+// (doc/theory.md §5.3). It adds R_ab f_ab^n to the pressure term of Eq. 3-13:
 //
 //   f_ab = W(r_ab) / W(dx)                                   (3-14)
 //   R_ab = R_a + R_b                                         (3-16)

@@ -1,5 +1,5 @@
 #pragma once
-// Pressure acceleration, seed Eq. 3-13 (formulation §2.4), the symmetric form that conserves
+// Pressure acceleration, seed Eq. 3-13 (doc/theory.md §5.2), the symmetric form that conserves
 // momentum exactly:
 //
 //   a^p_a = - sum_b m_b ( P_a / rho_a^2 + P_b / rho_b^2 + R_ab f_ab^n ) grad_a W_ab      [m/s^2]

@@ -1,5 +1,5 @@
 #pragma once
-// Viscosity of Cleary (1998), seed Eq. 3-20 (formulation §2.10), the form that also carries
+// Viscosity of Cleary (1998), seed Eq. 3-20 (doc/theory.md §6.3), the form that also carries
 // turbulent and multi-fluid flows:
 //
 //   a^v_a = sum_b m_b xi / (rho_a rho_b) 4 mu_a mu_b / (mu_a + mu_b)
@@ -8,7 +8,7 @@
 // xi = clearyFactor, eta^2 = minimumDistanceFactor dx^2 (Eq. 3-21). For one fluid
 // 4 mu_a mu_b / (mu_a + mu_b) = 2 mu. A Taylor expansion gives xi = d + 2 (4 in 2D, 5 in 3D) in
 // the continuum limit; on a lattice at h/dx = 1.3 the effective value is about 5.0 in 2D and
-// 5.8 in 3D (formulation §2.10). Defaults (defaultFactor), calibrated against
+// 5.8 in 3D (doc/theory.md §6.3). Defaults (defaultFactor), calibrated against
 // Poiseuille flow at h/dx = 1.3 (tests/validation/test_wcsphPoiseuille.cpp): 4.963 in 2D
 // (Cleary's value; steady profile within 0.3 % of u_max) and 5.8 in 3D (4.963 left it 17 %
 // fast). At larger h/dx the right value falls towards d + 2 (about 4.2 in 2D at h/dx = 2).

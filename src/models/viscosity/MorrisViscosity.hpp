@@ -1,5 +1,5 @@
 #pragma once
-// Laminar viscosity of Morris, Fox & Zhu (1997), seed Eq. 3-19 (formulation §2.9):
+// Laminar viscosity of Morris, Fox & Zhu (1997), seed Eq. 3-19 (doc/theory.md §6.2):
 //
 //   a^v_a = sum_b m_b (mu_a + mu_b) / (rho_a rho_b) (r_ab . grad_a W_ab) / (r_ab^2 + eta^2) v_ab
 //                                                                                   [m/s^2]
@@ -7,7 +7,7 @@
 // mu dynamic viscosity [Pa s], r_ab = r_a - r_b, v_ab = v_a - v_b, eta^2 = minimumDistanceFactor
 // dx^2 (Eq. 3-21). Since r . grad W <= 0, every pair pulls v_a towards v_b. Walls enter with
 // their no-slip velocity (the wall treatment's viscousVelocity). The lattice sum reproduces
-// nu lap v to about 4 % at h/dx = 1.3 (formulation §2.9).
+// nu lap v to about 4 % at h/dx = 1.3 (doc/theory.md §6.2).
 //
 // With latticeCorrection: true, mu is divided by latticeMoment, the operator's second
 // moment on the square lattice of the case, -sum_b dx^d x_b^2 F(r_b) r_b^2 / (r_b^2 + eta^2)

@@ -1,5 +1,5 @@
 #pragma once
-// ImplicitViscosity: the implicit viscous step of seed Eq. 3-22 (formulation §2.12 and §6),
+// ImplicitViscosity: the implicit viscous step of seed Eq. 3-22 (doc/theory.md §6.5),
 // taken after the pressure has updated the velocity (Rocky's order):
 //
 //   (I - dt L) v^{n+1} = v*
@@ -26,8 +26,8 @@
 //
 //   D_a = m_a (I - dt sum_b block(c_ab, r_ab)),
 //
-// warm-started from v* + dt a^v, a^v the viscous acceleration of the previous step (formulation
-// §6 step 4, with the change scaled to this step's dt). A solve
+// warm-started from v* + dt a^v, a^v the viscous acceleration of the previous step (doc/theory.md
+// §6.5, with the change scaled to this step's dt). A solve
 // stops when ||(I - dt L) v - rhs||_2 <= tolerance ||rhs||_2 over the fluid (SUNDIALS' residual
 // scaled by 1/m) or after maxIterations. Wall rows are the identity: walls keep their velocity.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// The per-particle arrays of the IISPH step (Ihmsen et al. 2014; formulation §5), shared by its
+// The per-particle arrays of the IISPH step (Ihmsen et al. 2014; doc/theory.md §10), shared by its
 // stages computeDensity, predictAdvection, pressureSolve and integration.
 
 #include <Eigen/Core>

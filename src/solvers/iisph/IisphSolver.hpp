@@ -1,6 +1,6 @@
 #pragma once
 // IisphSolver: implicit incompressible SPH of Ihmsen, Cornelis, Solenthaler, Horvath & Teschner
-// (2014), formulation §5, walls by the pressure Adami et al. (2012) extrapolate
+// (2014), doc/theory.md §10, walls by the pressure Adami et al. (2012) extrapolate
 // (extrapolateWallPressure.hpp). A step (Algorithm 2 of the paper):
 //
 //   updateNeighbours() (with the pair kernels); computeDensity(); computeNonPressureAcceleration();

@@ -1,6 +1,7 @@
 #pragma once
-// IISPH procedure "predict advection", first line (Ihmsen et al. 2014, Algorithm 2; formulation
-// §5 step 1): the density by summation, the particle's own contribution and the walls included,
+// IISPH procedure "predict advection", first line (Ihmsen et al. 2014, Algorithm 2, step 1;
+// doc/theory.md §10.1): the density by summation, the particle's own contribution and the walls
+// included,
 //
 //   rho_i = (1 / sigma) sum_b m_b W_ib                                               [kg/m^3]
 //

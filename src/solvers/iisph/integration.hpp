@@ -1,6 +1,6 @@
 #pragma once
-// IISPH procedure "integration" (Ihmsen et al. 2014, Algorithm 2; formulation §5 step 9): with
-// the pressures of the solve,
+// IISPH procedure "integration" (Ihmsen et al. 2014, Algorithm 2; doc/theory.md §10.5, step 9):
+// with the pressures of the solve,
 //
 //   v_i = v*_i + dt a^p_i,    x_i += dt v_i
 //

@@ -1,6 +1,6 @@
 #pragma once
 // IISPH procedure "predict advection", the non-pressure forces (Ihmsen et al. 2014,
-// Algorithm 2; formulation §5 step 2): gravity plus the viscosity model's pair terms (Morris
+// Algorithm 2; doc/theory.md §10.2, step 2): gravity plus the viscosity model's pair terms (Morris
 // 3-19 or Cleary 3-20), walls entering with a no-slip velocity mirrored through the fluid's
 // (Adami et al. 2012),
 //

@@ -1,6 +1,7 @@
 #pragma once
-// IISPH procedure "predict advection" (Ihmsen et al. 2014, Algorithm 2; formulation §5 steps 3
-// to 6), once the non-pressure accelerations a_np (gravity and viscosity) are known:
+// IISPH procedure "predict advection" (Ihmsen et al. 2014, Algorithm 2, steps 3 to
+// 6; doc/theory.md §10.2), once the non-pressure accelerations a_np (gravity and viscosity) are
+// known:
 //
 //   v*_i   = v_i + dt a_np,i                                                         (3-77)
 //   rho*_i = rho^s_i + dt / sigma sum_b m_b (v*_i - v*_b) . grad W_ib                (3-76)

@@ -1,5 +1,5 @@
 #pragma once
-// The pressure acceleration of IISPH (Ihmsen et al. 2014, Eq. 8; formulation §5 step 9), the
+// The pressure acceleration of IISPH (Ihmsen et al. 2014, Eq. 8; doc/theory.md §10.4), the
 // symmetric form over fluid and wall neighbours b alike,
 //
 //   a^p_i = -sum_b m_b (p_i / rho_i^2 + p_b / rho_b^2) grad W_ib                    [m/s^2]

@@ -1,5 +1,5 @@
 #pragma once
-// IISPH procedure "pressure solve" (Ihmsen et al. 2014, Algorithm 2; formulation §5 steps 7
+// IISPH procedure "pressure solve" (Ihmsen et al. 2014, Algorithm 2; doc/theory.md §10.3, steps 7
 // and 8): the relaxed Jacobi iteration for the pressures that bring every fluid particle to the
 // rest density. The system is
 //
