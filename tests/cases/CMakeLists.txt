@@ -10,8 +10,9 @@ add_test(NAME case.damBreak2D.particleGenInParaView
 add_test(NAME case.runFunctions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions/run.sh)
 add_test(NAME case.checkCase COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkCase/run.sh)
+add_test(NAME case.runWarnings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runWarnings/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
-                     case.checkCase
+                     case.checkCase case.runWarnings
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)

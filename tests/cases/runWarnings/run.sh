@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# What a run must not keep silent: an IISPH pressure solve or an implicit viscous solve that
+# stops at its iteration limit unconverged, and a WCSPH Mach number above 0.1, are warnings in
+# the log (the first three of each kind, with the time) and counted in the end summary
+# ("Warning: <kind> in N of the M steps"). Each is provoked on the small base case of the
+# broken-input corpus.
+set -uo pipefail
+here="$(cd "$(dirname "$(readlink -f "$0")")" && pwd)"
+base="$here/../brokenInputs/base"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+check() { if eval "$2"; then echo "ok: $1"; else echo "FAILED: $1"; fail=1; fi; }
+
+# run NAME SOLVER SOUNDSPEED SPHDICT-LINES: the log of the run in $log
+run() {
+    local c="$work/$1"
+    cp -r "$base" "$c"
+    sed -i "s/soundSpeed: auto/soundSpeed: $3/" "$c/constant/fluidProperties"
+    sed -i "s/^solver: wcsph/solver: $2/; s/endTime: 0.1/endTime: 0.02/" "$c/system/sphDict"
+    printf '%s\n' "$4" >> "$c/system/sphDict"
+    (cd "$c" && particleGen > /dev/null 2>&1)
+    log=$( (cd "$c" && "${2}Solver" 2>&1) )
+    status=$?
+}
+
+# 1. A sound speed of 2 m/s for a 0.2 m column: the front reaches sqrt(2 g H) = 2 m/s.
+run mach wcsph 2 ""
+check "Mach above 0.1 is a warning with its numbers" '[ "$status" -eq 0 ] && [[ "$log" == *"Warning: t = "*" s: max|v| "*" m/s is Mach "*" of soundSpeed 2 m/s"* ]]'
+check "... printed three times, then counted" '[ "$(grep -c "is Mach" <<<"$log")" -eq 3 ] && [[ "$log" == *"(further '"'"'Mach number above 0.1'"'"' warnings are counted in the summary)"* ]]'
+check "... and in the end summary" '[[ "$log" =~ Warning:\ Mach\ number\ above\ 0.1\ in\ [0-9]+\ of\ the\ [0-9]+\ steps ]]'
+
+# 2. IISPH with at most 2 Jacobi sweeps towards an error of 1e-9.
+run pressure iisph 20 "pressureSolver: {minIterations: 1, maxIterations: 2, maxDensityError: 1.0e-9}"
+check "an unconverged pressure solve is a warning" '[ "$status" -eq 0 ] && [[ "$log" == *"the pressure solve stopped after 2 iterations (pressureSolver.maxIterations) at density error"* ]]'
+check "... counted in the end summary" '[[ "$log" =~ Warning:\ pressure\ solve\ not\ converged\ in\ [0-9]+\ of\ the\ [0-9]+\ steps ]]'
+
+# 3. Implicit viscosity with one Krylov iteration towards 1e-14.
+run viscous wcsph 20 "viscosity: {model: morris, solution: implicit, implicit: {tolerance: 1.0e-14, maxIterations: 1}}"
+check "an unconverged implicit viscous solve is a warning" '[ "$status" -eq 0 ] && [[ "$log" == *"the implicit viscous solve stopped after 1 iterations (viscosity.implicit.maxIterations) at relative residual"* ]]'
+check "... counted in the end summary" '[[ "$log" =~ Warning:\ viscous\ solve\ not\ converged\ in\ [0-9]+\ of\ the\ [0-9]+\ steps ]]'
+
+# 4. None of them where nothing is wrong.
+run quiet wcsph 20 ""
+check "a sound case has no such warning" '[ "$status" -eq 0 ] && ! grep -q "Warning:" <<<"$log"'
+
+[ "$fail" -eq 0 ] && echo "1 passed, 0 failed" || echo "0 passed, 1 failed"
+exit "$fail"
