@@ -2,6 +2,7 @@
 
 #include "core/Log.hpp"
 #include "integration/ArkodeMethods.hpp"
+#include "integration/Integrators.hpp"
 #include "kernels/Kernels.hpp"
 #include "models/corrections/DensityDiffusion.hpp"
 #include "models/corrections/ParticleShifting.hpp"
@@ -171,9 +172,12 @@ SphDict readSphDict(const std::filesystem::path& file) {
     }
 
     const auto integ = dict.subDictOrEmpty("integrator");
-    integ.warnUnknownKeys({"type", "arkode"});
+
     auto& in = s.integrator;
-    in.type = integ.getChoiceOr("type", {"leapfrog", "symplecticEuler", "arkode"}, in.type);
+    in.type = integ.getChoiceOr("type", integration::IntegratorCatalogue::names(), in.type);
+    integration::IntegratorCatalogue::visit(in.type, [&]<class Integrator>() {
+        integration::IntegratorCatalogue::warnUnusedKeys<Integrator>(integ, {"type"});
+    });
     const auto ark = integ.subDictOrEmpty("arkode");
     ark.warnUnknownKeys({"method", "adaptive", "relativeTolerance", "absoluteTolerance"});
     in.arkodeMethod = ark.getChoiceOr("method", integration::arkodeMethodNames(), in.arkodeMethod);
