@@ -6,6 +6,7 @@
 #include "kernels/Kernels.hpp"
 #include "models/corrections/DensityDiffusion.hpp"
 #include "models/corrections/ParticleShifting.hpp"
+#include "models/eos/EquationsOfState.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
 
 namespace sluice::io {
@@ -85,7 +86,11 @@ SphDict readSphDict(const std::filesystem::path& file) {
     }
 
     const auto eos = dict.subDictOrEmpty("equationOfState");
-    eos.warnUnknownKeys({"pressureDegree", "backgroundPressure"});
+    s.equationOfState.model =
+        eos.getChoiceOr("model", eos::EquationOfStateCatalogue::names(), s.equationOfState.model);
+    eos::EquationOfStateCatalogue::visit(s.equationOfState.model, [&]<class Model>() {
+        eos::EquationOfStateCatalogue::warnUnusedKeys<Model>(eos, {"model"});
+    });
     s.equationOfState.pressureDegree = eos.getOr<double>(
         "pressureDegree", s.equationOfState.pressureDegree, core::positive<double>());
     s.equationOfState.backgroundPressure =

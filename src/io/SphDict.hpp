@@ -38,6 +38,7 @@ struct SphDict {
     } kernel;
 
     struct EquationOfState {
+        std::string model = "tait";      ///< a name of eos::EquationOfStateCatalogue
         double pressureDegree = 7.0;     ///< gamma
         double backgroundPressure = 0.0; ///< p_bg [Pa]
     } equationOfState;

@@ -11,6 +11,7 @@
 //   constant/fluidProperties:  density: 1000   soundSpeed: auto
 //   system/sphDict:
 //     equationOfState:
+//       model: tait             # the only one, the default
 //       pressureDegree: 7
 //       backgroundPressure: 0
 //
@@ -18,11 +19,16 @@
 // J.J. Monaghan (1994), Simulating free surface flows with SPH, J. Comput. Phys. 110:399-406.
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 namespace sluice::eos {
 
 class TaitEquationOfState {
 public:
+    static constexpr const char* name = "tait";
+    static std::vector<std::string> keys() { return {"pressureDegree", "backgroundPressure"}; }
+
     TaitEquationOfState(double rho0, double c0, double gamma, double backgroundPressure = 0.0)
         : rho0_(rho0)
         , c0_(c0)

@@ -110,6 +110,7 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(annotated.solver, defaults.solver);
     EXPECT_EQ(annotated.kernel.type, defaults.kernel.type);
     EXPECT_EQ(annotated.kernel.smoothingLengthRatio, defaults.kernel.smoothingLengthRatio);
+    EXPECT_EQ(annotated.equationOfState.model, defaults.equationOfState.model);
     EXPECT_EQ(annotated.equationOfState.pressureDegree, defaults.equationOfState.pressureDegree);
     EXPECT_EQ(annotated.equationOfState.backgroundPressure,
               defaults.equationOfState.backgroundPressure);
