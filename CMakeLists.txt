@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
 project(Sluice VERSION 0.1.0 DESCRIPTION "Smoothed particle hydrodynamics in OpenFOAM-style cases"
         LANGUAGES C CXX) # C: for OpenMP::OpenMP_C, which SUNDIALS::nvecopenmp links

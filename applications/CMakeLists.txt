@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_subdirectory(utilities/particleGen)
 add_subdirectory(utilities/checkCase)
 add_subdirectory(solvers/wcsphSolver)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The benchmark scene of ../shared/docs/benchmark-scene.md, shared by the solvers' benchmarks:
 // tank x in [-2, 2], y in [0, 3], z in [-0.5, 0.5] m, open at the top, 3 layers of wall

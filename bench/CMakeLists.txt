@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Benchmarks: run by hand (see bench/README.md); never part of the test suite.
 add_executable(neighbourSearch neighbourSearch.cpp)
 target_link_libraries(neighbourSearch PRIVATE sluice::particles)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/iisphDamBreak3D: the benchmark scene of ../shared/docs/benchmark-scene.md with the IISPH
 // solver (BenchScene.hpp).
 //

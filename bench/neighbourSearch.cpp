@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/neighbourSearch: cell-list builds per second and neighbour pairs per second for a 3D
 // lattice at h/dx = 1.3 (support radius 2.6 dx, the Wendland C2 default), with peak memory.
 //

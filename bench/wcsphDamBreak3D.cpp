@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/wcsphDamBreak3D: the benchmark scene of doc/benchmark-scene.md with the WCSPH solver.
 //
 //   build/native/bin/wcsphDamBreak3D [n] [steps] [kernel]   (defaults: 30 40 both)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // bench/wcsphIntegrators: the cost of a step of each time integrator of wcsphSolver on the
 // benchmark scene (BenchScene.hpp, the same as wcsphDamBreak3D), Wendland C2 at h/dx = 1.3,
 // the same fixed dt = 0.4 dx / c0 for all:

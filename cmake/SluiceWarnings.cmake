@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # sluice_set_warnings(<target>): the project's warning set, on a target rather than globally.
 function(sluice_set_warnings target)
     # -Wno-restrict: GCC 12 reports false positives inside std::string at -O3.

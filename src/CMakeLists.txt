@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One library per folder, each with a sluice:: alias.
 add_subdirectory(core)
 add_subdirectory(kernels)

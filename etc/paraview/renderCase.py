@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Renders a Sluice case to PNG frames with ParaView: the particles of <case>/<case>.pvd,
 coloured by an array (velocity magnitude by default), the time written on each frame.
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Reading Sluice cases from Python (Debian's python3 with python3-vtk9 and numpy).
 
     import sys, os; sys.path.insert(0, os.path.join(os.environ["SLUICE_DIR"], "etc", "python"))
@@ -29,7 +30,9 @@ def read_particles(path):
         out[pd.GetArrayName(i)] = vtk_to_numpy(pd.GetArray(i)).copy()
     fd = data.GetFieldData()
     for i in range(fd.GetNumberOfArrays()):
-        out[fd.GetArrayName(i)] = fd.GetArray(i).GetTuple1(0)
+        numbers = fd.GetArray(i)  # None for a string array (SluiceVersion)
+        out[fd.GetArrayName(i)] = (numbers.GetTuple1(0) if numbers is not None
+                                   else fd.GetAbstractArray(i).GetValue(0))
     out["time"] = out.get("TimeValue", 0.0)
     return out
 

@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "Application.hpp"
 
 #include "InputError.hpp"
+#include "Version.hpp"
 
 #include <exception>
 #include <iostream>
@@ -15,15 +17,22 @@ int runApplication(const std::string& name, const std::string& purpose, int argc
         if ((a == "-case" || a == "--case") && i + 1 < argc) {
             args.caseDir = argv[++i];
         } else if (a == "-help" || a == "--help" || a == "-h") {
-            std::cout << "Usage: " << name << " [-case <dir>]\n\n" << purpose << "\n";
+            std::cout << "Usage: " << name << " [-case <dir>] [-version] [-help]\n\n"
+                      << purpose << "\n\n"
+                      << "  -case <dir>  the case directory (default: the working directory)\n"
+                      << "  -version     print the version and the git commit, and exit\n"
+                      << "  -help        print this, and exit\n";
+            return 0;
+        } else if (a == "-version" || a == "--version") {
+            std::cout << name << " (" << versionLine() << ")\n";
             return 0;
         } else {
             std::cerr << "Error: " << name << ": unknown argument '" << a << "' (usage: " << name
-                      << " [-case <dir>])\n";
+                      << " [-case <dir>] [-version] [-help])\n";
             return 1;
         }
     }
-    std::cout << name << " (Sluice)  case: "
+    std::cout << name << " (" << versionLine() << ")  case: "
               << std::filesystem::weakly_canonical(std::filesystem::absolute(args.caseDir)).string()
               << "\n";
     try {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The shell every Sluice application shares: the -case option, a banner, and the exit codes of
 // the case format (1 for bad input, before anything is written).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Catalogue<Models...>: one list of model types per family (kernels, viscosity models, ...) that
 // drives everything that needs to know the family's models: the valid names (with a

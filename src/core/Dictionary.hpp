@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Dictionary: typed, checked access to one YAML mapping of a case file (yaml-cpp underneath).
 //

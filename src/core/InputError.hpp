@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // InputError: the one exception type for bad user input. Applications catch it, print what()
 // and exit with status 1 before the first step, so nothing is half written.

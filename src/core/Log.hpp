@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Minimal logging: information to stdout, warnings and errors to stderr, OpenFOAM-style prefixes.
 

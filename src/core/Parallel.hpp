@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // orderedSum: a parallel sum whose rounding does not depend on which thread finishes first. An
 // OpenMP reduction(+) adds the threads' partial sums in an unspecified order, so with three or

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Time directories and write times, as OpenFOAM names and finds them.
 //

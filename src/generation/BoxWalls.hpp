@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // boxWalls: `layers` layers of sites just outside the faces of a box, the box itself left empty,
 // faces named in `open` left out (xmin xmax ymin ymax zmin zmax). Corners are filled where both

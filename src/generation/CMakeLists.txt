@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_library(sluice_generation ParticleGenerator.cpp Shapes.cpp)
 add_library(sluice::generation ALIAS sluice_generation)
 target_include_directories(sluice_generation PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // circle (2D): the sites with |x - centre| < radius.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // cylinder (3D): the sites within `radius` of the segment from `start` to `end`, between the
 // two end planes.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // ParticleGenerator: system/particleDict -> particles on one lattice (particleGen's work).
 //

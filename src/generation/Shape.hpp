@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shape: a region of space that particleGen fills with lattice sites. Each shape reads its own
 // sub-dictionary of system/particleDict; shapes are chosen by name through ShapeCatalogue

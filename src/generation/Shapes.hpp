@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The shape catalogue of particleGen: every shape a region of system/particleDict may name, each
 // built from its sub-dictionary, the case's dimensions and the particle spacing [m]. Adding a

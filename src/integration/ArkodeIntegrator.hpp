@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // ArkodeIntegrator: SUNDIALS ARKODE's explicit Runge-Kutta stepper (ERKStep) over a particle
 // state y = (x, v, rho), dy/dt = (v, a(y), drho/dt(y)), for integrator.type: arkode.

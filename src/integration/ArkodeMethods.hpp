@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The explicit Runge-Kutta tables SUNDIALS 6.4's ARKODE knows by name (arkode_butcher_erk.h),
 // the valid values of integrator.arkode.method. Kept apart from ArkodeIntegrator.hpp so that

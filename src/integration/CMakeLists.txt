@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Time integration: leapfrog and symplectic Euler (header-only), and SUNDIALS ARKODE's explicit
 # Runge-Kutta tables over a particle state (ArkodeIntegrator, ParticleStateVector).
 add_library(sluice_integration ArkodeIntegrator.cpp ParticleStateVector.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The integrator catalogue, for integrator.type: leapfrog (kick-drift-kick, the default),
 // symplecticEuler (kick then drift) and arkode (SUNDIALS ARKODE's explicit Runge-Kutta tables,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Time integration of the particle equations (doc/theory.md §8).
 //

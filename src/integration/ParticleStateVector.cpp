@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The vector operations of ParticleStateVector. Every operation treats the state as one list
 // of doubles: the positions, then the velocities, then the densities.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // ParticleStateVector: a SUNDIALS N_Vector whose data is a particle state (positions,
 // velocities, densities) held in the same std::vector types as particles::ParticleSet. An

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_library(sluice_io
     FluidProperties.cpp
     ParticleFile.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // constant/fluidProperties: the fluid material (case format, "constant/fluidProperties").
 //

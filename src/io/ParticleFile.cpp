@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "ParticleFile.hpp"
 
 #include "core/InputError.hpp"
+#include "core/Version.hpp"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
@@ -12,6 +14,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
@@ -137,6 +140,11 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     for (const auto& [key, value] : extras.fieldValues) {
         addFieldValue(poly->GetFieldData(), key.c_str(), value);
     }
+    // Which Sluice wrote the file (a string array: readers of numbers pass over it).
+    auto writtenBy = vtkSmartPointer<vtkStringArray>::New();
+    writtenBy->SetName("SluiceVersion");
+    writtenBy->InsertNextValue(core::versionLine());
+    poly->GetFieldData()->AddArray(writtenBy);
     for (const auto& r : extras.regions) {
         auto a = vtkSmartPointer<vtkDoubleArray>::New();
         a->SetName(("region:" + r.name).c_str());

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // particles.vtp: VTK XML PolyData with one vertex cell per particle, written and read with VTK's
 // own XML writer and reader (binary appended, zlib-compressed). Arrays, by the case format:

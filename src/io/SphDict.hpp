@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // system/sphDict: method, models and time control, read and checked in one place so that every
 // application gives the same message for the same mistake. Keys and defaults are those of the

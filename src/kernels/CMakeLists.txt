@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Header-only: kernels are value types inlined into the pair loops.
 add_library(sluice_kernels INTERFACE)
 add_library(sluice::kernels ALIAS sluice_kernels)

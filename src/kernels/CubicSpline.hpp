@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Cubic B-spline kernel (Monaghan & Lattanzio 1985), support 2h. doc/theory.md §2.1.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The kernel catalogue: one list of kernel types drives the names a user may write under
 // kernel.type (with did-you-mean), their support radii, and the dispatch from the name to the

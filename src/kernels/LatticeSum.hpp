@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // latticeSum: the sum of term(i, n) over the points (i, j, k) dx of a square (2D) or cubic (3D)
 // lattice of spacing dx around the origin, out to a kernel's support radius, n = i^2 + j^2 + k^2

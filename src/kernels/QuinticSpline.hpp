@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Quintic B-spline kernel (Morris 1996; Morris, Fox & Zhu 1997), support 3h. doc/theory.md §2.3.
 //

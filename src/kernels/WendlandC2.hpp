@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Wendland C2 kernel (Wendland 1995), support 2h: the project's default kernel. doc/theory.md §2.2.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Wendland C4 kernel (Wendland 1995), support 2h: smoother than C2. Like every Wendland kernel
 // it has no pairing instability (Dehnen & Aly 2012), and with many neighbours (h/dx of 1.5

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Physical models, header-only: they inline into the solvers' pair loops.
 add_library(sluice_models INTERFACE)
 add_library(sluice::models ALIAS sluice_models)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_library(sluice_particles NeighbourSearch.cpp)
 add_library(sluice::particles ALIAS sluice_particles)
 target_include_directories(sluice_particles PUBLIC ${PROJECT_SOURCE_DIR}/src)

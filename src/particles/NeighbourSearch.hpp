@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // NeighbourSearch: cell-linked list and compressed neighbour lists, OpenMP-parallel, with optional
 // periodic directions.

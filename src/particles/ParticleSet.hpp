@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // ParticleSet: the particles of a case as a structure of arrays, one std::vector per field,
 // in 2D or 3D. Hot loops index these arrays directly; reorder() puts the particles in cell order

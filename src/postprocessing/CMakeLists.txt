@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Function objects: measurements during the run, written to postProcessing/ (OpenFOAM's layout).
 add_library(sluice_postprocessing FunctionObjects.cpp)
 add_library(sluice::postprocessing ALIAS sluice_postprocessing)

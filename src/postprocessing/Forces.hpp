@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // forces: the force the fluid exerts on the wall particles of a region of
 // system/particleDict (named as there), split into its pressure and viscous parts. Each is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // freeSurfaceGauge: the water-surface elevation along vertical lines (a wave gauge), "up"
 // being against gravity. Along the line through each given point the fluid's kernel-sum colour

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // FunctionObject: a measurement taken during a run and written as a time series, OpenFOAM's
 // function objects for SPH. Listed under `functions:` in system/sphDict, each by a name of the

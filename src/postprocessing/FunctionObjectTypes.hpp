@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The function-object catalogue: every `type:` an entry of `functions:` in system/sphDict may
 // name, each built from its Setup. Adding a function object is its file plus one entry here (the

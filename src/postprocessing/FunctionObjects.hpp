@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // FunctionObjects: the `functions:` of system/sphDict, evaluated during the run and written as
 // OpenFOAM does: postProcessing/<name>/<startTime>/<quantity>.dat, a `#` header (what the

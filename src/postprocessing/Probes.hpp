@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // probes: pressure, velocity and density at fixed points, interpolated from the fluid particles
 // within the kernel support by the Shepard-corrected kernel sum

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // summary: the run's bookkeeping over the fluid particles, one row per evaluation:
 //   kineticEnergy  sum 1/2 m |v|^2 [J (2D: J/m)]

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // surgeFront: how far the fluid has reached along a direction, the front of a dam-break surge:
 // the largest coordinate along `direction` of the particles of the largest connected body of

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // wallPressure: pressure sensors on a wall, as an experiment's transducers measure it: the
 // pressure the fluid exerts on the wall surface, averaged over the sensor's face.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_library(sluice_solvers
     common/CaseSetup.cpp
     common/Gmres.cpp

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Case tests: the applications run on real case directories, label "case".
 # Each runs with the freshly built executables first on PATH, and alone (RUN_SERIAL): two
 # OpenMP runs side by side on two cores spin against each other and take five times as long.
@@ -11,8 +12,10 @@ add_test(NAME case.runFunctions
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runFunctions/run.sh)
 add_test(NAME case.checkCase COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/checkCase/run.sh)
 add_test(NAME case.runWarnings COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/runWarnings/run.sh)
+add_test(NAME case.licenceAndVersion
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/licenceAndVersion/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
-                     case.checkCase case.runWarnings
+                     case.checkCase case.runWarnings case.licenceAndVersion
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 include(GoogleTest)
 
 # sluice_unit_test(<library> <sources...>): one GoogleTest executable per library, label "unit".

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Validation: the tutorials against exact solutions and experiments, label "validation".
 
 # sluice_validation_test(<name> <timeout seconds> <sources...>): one GoogleTest executable that

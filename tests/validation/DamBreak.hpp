@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Measurements of the Martin & Moyce (1952) dam break (tutorials/*/damBreak2D) shared by the
 // solvers' validation tests, against refdata/:

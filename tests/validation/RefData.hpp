@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Reads a CSV of refdata/: '#' comment lines (the citation), one header row, comma-separated
 // numbers; an empty field is NaN.

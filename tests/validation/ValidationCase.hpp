@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // ValidationCase: a tutorial copied into a scratch directory, its dictionaries edited for the
 // test (resolution, end time), its particles generated, and its solver built in-process, so a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a validation test measured, for doc/validation.md: each case writes
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // integrator.type: arkode (integration/ArkodeIntegrator.hpp) on a smooth flow: a Taylor-Green
 // vortex, 2D periodic, Re = 100 (U = 1 m/s, L = 1 m, nu = 0.01 m^2/s, c0 = 10 U), 32 x 32
 // particles, over t = 0.02 s. Each ERK table runs with fixed steps dt, dt/2, dt/4 (dt = 1e-3 s,

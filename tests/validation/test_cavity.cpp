@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tutorials/wcsph/lidDrivenCavity2D as a test: the lid-driven cavity at Re = 100 (U = 1 m/s,
 // L = 1 m, nu = 0.01 m^2/s, c0 = 10 U), WCSPH with particle shifting, Wendland C2 at h/dx 2,
 // L/dx = 40 (the tutorial: 50), to t = 8 L/U, against Ghia, Ghia & Shin (1982), Tables I and II

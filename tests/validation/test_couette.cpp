@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tutorials/wcsph/couette2D as a test: start-up plane Couette flow between a fixed plate and a
 // plate moving at U = 2.5e-5 m/s (kind movingWall, Adami no-slip at its velocity), nu = 1e-6
 // m^2/s, L = 1 mm, L/dx = 20, for WCSPH (h/dx 2) and IISPH (h/dx 1.5), against the series

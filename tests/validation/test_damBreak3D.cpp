@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tutorials/wcsph/damBreak3DObstacle as a test, coarse (dx = 0.055 m, 22 536 particles with the
 // walls, to t = 0.5 s): the dam break against a box of SPHERIC Test 2 (Kleefsman et al. 2005). The
 // experiment's traces are not in refdata/, so the test holds the run to what shallow-water

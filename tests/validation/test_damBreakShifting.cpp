@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The dam-break tutorials (wcsph/damBreak2D, iisph/damBreak2D) with particle shifting on
 // (particleShifting: sun), against Martin & Moyce (1952) as in test_wcsphDamBreak.cpp: the
 // surge front within 5 % RMS over T in [1, 3] (one shift of T of at most 0.2 for the gate) and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Monaghan's (1994) evolving elliptical drop: a circle of liquid (R = 1 m, rho0 = 1000 kg/m^3)
 // with no gravity and a free surface, started with u = -A0 x, v = A0 y (A0 = 100 1/s) and the
 // pressure that keeps it incompressible, p = rho0 A0^2 (R^2 - x^2 - y^2) / 2. It stays an

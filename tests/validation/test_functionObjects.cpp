@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The function objects (postprocessing/) against a case with a known answer: water at rest in
 // the hydrostatic tank (H = 0.4 m, dx = 1 cm), WCSPH and IISPH, run to t = 1 s with every
 // object writing each 0.01 s, the rows of 0.5 s <= t <= 1 s averaged (the start-up sloshing

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // IISPH (Ihmsen et al. 2014) validation on its tutorials:
 // - tutorials/iisph/hydrostaticTank2D: after settling, the pressure averaged over every step of
 //   1 s <= t <= 1.5 s matches rho0 g (H - y) within 1 % in the bottom row; the mean compression

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Options that change a model's equation, checked in the solver itself rather than in the model
 // alone (a copy of the equation elsewhere could ignore them): on a periodic box of L/dx 20 at
 // rest density, WCSPH's first acceleration (the one the constructor computes) is

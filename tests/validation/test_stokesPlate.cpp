@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A wall with a motion law (models/boundary/WallMotion.hpp) against an exact solution: Stokes'
 // second problem in a channel. The lower plate oscillates along x, x(t) = A sin(omega t)
 // (motion: sinusoid; U = A omega = 2.5e-4 m/s, f = 1 Hz), the upper plate, L = 3 mm away

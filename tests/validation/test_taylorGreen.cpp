@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Taylor-Green vortex, 2D periodic, Re = 100 (U = 1 m/s, L = 1 m, nu = 0.01 m^2/s), with Morris
 // viscosity and Sun et al.'s particle shifting (models/corrections/SunParticleShifting.hpp),
 // against refdata/analytic.py (taylor_green_kinetic_energy: KE / KE0 = exp(-4 nu k^2 t), max|v| =

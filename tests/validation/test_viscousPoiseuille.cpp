@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tutorials/wcsph/viscousPoiseuille2D as a test: plane Poiseuille flow of a glycerol-like
 // liquid (nu = 1e-3 m^2/s, plates 1 mm apart, body force 0.2 m/s^2, u_max = 2.5e-5 m/s), where
 // the explicit-viscous step 0.125 h^2 / nu is 100 to 600 times below the step the solver

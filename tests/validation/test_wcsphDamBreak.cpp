@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tutorials/wcsph/damBreak2D as a test, against Martin & Moyce (1952) (DamBreak.hpp): the surge
 // front within 5 % RMS over T in [1, 3] with at most one shift of T of no more than 0.2 for the
 // opening of the gate (the unshifted error is printed too), and the column height at the back

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tutorials/wcsph/hydrostaticTank2D as a test: water at rest in a tank. After settling, the
 // pressure averaged over 1 s <= t <= 1.5 s matches rho0 g (H - y) within 1 % in the bottom row,
 // and no fluid particle ever crosses the wall surface (checked after every step).

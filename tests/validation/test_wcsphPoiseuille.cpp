@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // tutorials/wcsph/poiseuille2D as a test: start-up plane Poiseuille flow (Morris, Fox & Zhu
 // 1997) between no-slip plates 1 mm apart, nu = 1e-6 m^2/s, body force 2e-4 m/s^2, against the
 // series solution (refdata/analytic.py, poiseuille_transient). For Morris and for Cleary

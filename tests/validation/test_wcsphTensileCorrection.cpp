@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Monaghan's tensile correction (seed Eq. 3-13..3-18) at work: a periodic box of fluid held at
 // 99.5 % of its rest density, so under a uniform tension of -490 Pa (c0 = 10 m/s, cubic spline
 // at h/dx = 1.3, as in Monaghan 2000), with particles displaced by 1 % of dx at random. Without

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // iisphSolver: implicit incompressible SPH on a Sluice case (src/solvers/iisph/IisphSolver.hpp).
 
 #include "solvers/iisph/IisphSolver.hpp"

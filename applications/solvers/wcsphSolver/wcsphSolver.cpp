@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // wcsphSolver: weakly compressible SPH on a Sluice case (src/solvers/wcsph/WcsphSolver.hpp).
 
 #include "solvers/wcsph/WcsphSolver.hpp"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 add_executable(checkCase checkCase.cpp)
 target_link_libraries(checkCase PRIVATE sluice::solvers)
 sluice_set_warnings(checkCase)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // checkCase: will this case run? Like OpenFOAM's checkMesh, the quick answer before a long run.
 // It sets the case up exactly as its solver does (solvers/common/createSolver.hpp, checkOnly:
 // every dictionary, model, particle, wall and function-object check the solver makes, with the

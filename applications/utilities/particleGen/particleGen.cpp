@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // particleGen: fills the regions of system/particleDict with particles and writes
 // 0/particles.vtp and <case>.pvd (see src/generation/ParticleGenerator.hpp).
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Generalised wall boundary condition of Adami, Hu & Adams (2012): each wall particle w takes
 // the pressure that keeps the fluid next to it in balance, extrapolated from its fluid

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Dynamic boundary particles (Crespo, Gomez-Gesteira & Dalrymple 2007), DualSPHysics' default:
 // wall particles obey the continuity equation 3-10 with their fluid neighbours and the equation

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // WallMotion: the prescribed motion of a moving wall region (kind movingWall), given in its
 // system/particleDict region, for paddles, gates and plates:

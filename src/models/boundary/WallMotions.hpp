@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // WallMotions: the moving-wall regions of a case whose motion is not constant
 // (models/boundary/WallMotion.hpp), applied to their particles, found by the id ranges the

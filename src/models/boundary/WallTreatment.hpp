@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // WallTreatment: how wall particles (kind 1 fixed, kind 2 moving) take part in the fluid's
 // equations. Once per step, after the particles moved and the neighbour lists were rebuilt, a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The wall-treatment catalogue, for boundary.type (see WallTreatment.hpp): adding a treatment
 // is its file plus one entry here.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Continuity equation, seed Eq. 3-10 (doc/theory.md §3.1):
 //

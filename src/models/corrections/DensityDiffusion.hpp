@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The density-diffusion catalogue and the delta-SPH term they share (doc/theory.md §3), added
 // to the continuity equation 3-10 for fluid pairs:

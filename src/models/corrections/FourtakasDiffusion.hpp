@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Density diffusion of Fourtakas, Dominguez, Vacondio & Rogers (2019): the delta-SPH term of
 // MolteniColagrossiDiffusion with the hydrostatic part of the density difference taken out,

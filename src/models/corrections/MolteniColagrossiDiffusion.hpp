@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Density diffusion of Molteni & Colagrossi (2009), the delta-SPH term added to Eq. 3-10:
 //

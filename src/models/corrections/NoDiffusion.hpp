@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // densityDiffusion.model: none: the continuity equation 3-10 alone, no density diffusion.
 //

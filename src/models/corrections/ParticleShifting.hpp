@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The particle-shifting catalogue, for particleShifting.model: each model reads its own keys of
 // `particleShifting:`, and a solver holds the one chosen as a ShiftingModel. Adding a model is

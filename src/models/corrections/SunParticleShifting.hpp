@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Particle shifting of Sun, Colagrossi, Marrone, Antuono & Zhang (2017), the position
 // correction of delta+-SPH (doc/theory.md §9: the seed prefers position correction to the tensile

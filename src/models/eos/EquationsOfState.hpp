@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The equation-of-state catalogue, for equationOfState.model of system/sphDict (WCSPH): adding
 // an equation of state is its file plus one entry here. Today the one model is Tait's (seed

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Tait (Cole) equation of state with background pressure, seed Eq. 3-12 (doc/theory.md §4.1):
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Monaghan's (2000) artificial pressure against the tensile instability, seed Eq. 3-13..3-18
 // (doc/theory.md §5.3). It adds R_ab f_ab^n to the pressure term of Eq. 3-13:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Pressure acceleration, seed Eq. 3-13 (doc/theory.md §5.2), the symmetric form that conserves
 // momentum exactly:

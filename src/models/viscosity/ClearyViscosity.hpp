@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Viscosity of Cleary (1998), seed Eq. 3-20 (doc/theory.md §6.3), the form that also carries
 // turbulent and multi-fluid flows:

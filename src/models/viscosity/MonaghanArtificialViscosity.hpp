@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Artificial viscosity of Monaghan (1992), the form DualSPHysics users know
 // (doc/theory.md §6.4, Eqs. 6.6-6.8):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Laminar viscosity of Morris, Fox & Zhu (1997), seed Eq. 3-19 (doc/theory.md §6.2):
 //

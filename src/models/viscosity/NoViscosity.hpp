@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // viscosity.model: none, for inviscid runs: no viscous acceleration and no explicit-viscous
 // time-step limit.

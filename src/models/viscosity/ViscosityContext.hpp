@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a viscosity model is built from besides its own keys: the case's constants, settled by
 // the case set-up (solvers/common/CaseSetup.hpp). Each model's fromDict reads its own keys of

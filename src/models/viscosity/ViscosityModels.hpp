@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The viscosity catalogue: one list of model types drives the names valid under
 // viscosity.model (with did-you-mean), the keys each model reads from `viscosity:` (a key of

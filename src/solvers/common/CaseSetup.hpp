@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // CaseSetup: reads what every solver needs from a case directory — system/sphDict (refusing
 // another solver's case), constant/fluidProperties, and the particles of the start time (0/,

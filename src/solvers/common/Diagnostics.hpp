@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the log line reports and what counts as a blow-up, the same for every solver.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SUNDIALS side of Gmres: SUNLinSol_SPGMR over OpenMP vectors that wrap the caller's arrays.
 
 #include "Gmres.hpp"

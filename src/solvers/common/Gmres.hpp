@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Gmres: SUNDIALS' restarted GMRES (SUNLinSol_SPGMR, right-preconditioned) on a vector of doubles
 // held by the caller, with the operator and the preconditioner as functions. Its dot products

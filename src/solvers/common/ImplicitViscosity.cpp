@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The SUNDIALS side of ImplicitViscosity: the context, the vectors that wrap the particle
 // arrays (no copies), and SUNLinSol_PCG and SUNLinSol_SPGMR with the operator and the
 // preconditioner as callbacks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // ImplicitViscosity: the implicit viscous step of seed Eq. 3-22 (doc/theory.md §6.5),
 // taken after the pressure has updated the velocity (Rocky's order):

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The time loop every solver application shares: steps to endTime, shortens the step to land
 // exactly on write times (multiples of writeInterval from t = 0), writes time directories and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // StageTimer: adds the wall-clock milliseconds of a scope to a counter (the solvers' per-stage
 // times, printed by the benchmarks).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // StepSolver: what the time loop (runTimeLoop) drives. A solver owns its particles and knows
 // its stable time step; the loop decides when to step, write, report and stop. One virtual

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the SUNDIALS users of the solvers share (ImplicitViscosity.cpp, Gmres.cpp): a dot
 // product summed in a fixed order, and a status check that throws.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The function objects of a case (postprocessing/FunctionObjects.hpp), with what they use of a
 // solver: its kernel, the fluid's constants and its pair term (for forces). Nothing when

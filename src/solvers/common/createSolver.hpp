@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // createSolver: builds a solver class template Solver<Dim, Kernel> for a case, with the
 // dimension and the kernel of its system/sphDict, so that every pair loop is compiled for them.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "runSolver.hpp"
 
 #include "solvers/common/CaseSetup.hpp"

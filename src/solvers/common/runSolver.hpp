@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // runSolver: what a solver application's main() does — read the case, build the solver, run
 // the time loop — so that wcsphSolver and iisphSolver share every line of it.

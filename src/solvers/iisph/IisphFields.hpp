@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The per-particle arrays of the IISPH step (Ihmsen et al. 2014; doc/theory.md §10), shared by its
 // stages computeDensity, predictAdvection, pressureSolve and integration.

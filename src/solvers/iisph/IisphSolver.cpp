@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "IisphSolver.hpp"
 
 #include "core/Strings.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // IisphSolver: implicit incompressible SPH of Ihmsen, Cornelis, Solenthaler, Horvath & Teschner
 // (2014), doc/theory.md §10, walls by the pressure Adami et al. (2012) extrapolate

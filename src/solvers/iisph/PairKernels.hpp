@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // PairKernels: the kernel values of the IISPH pair loops, evaluated once per step after the
 // neighbour search and read by predictAdvection, every Jacobi sweep of pressureSolve and

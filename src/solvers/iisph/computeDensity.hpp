@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // IISPH procedure "predict advection", first line (Ihmsen et al. 2014, Algorithm 2, step 1;
 // doc/theory.md §10.1): the density by summation, the particle's own contribution and the walls

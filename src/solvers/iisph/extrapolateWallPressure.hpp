@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Wall pressure for IISPH: each wall particle w takes the pressure Adami, Hu & Adams (2012)
 // extrapolate from its fluid neighbours f (models/boundary/AdamiWall.hpp),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // IISPH procedure "integration" (Ihmsen et al. 2014, Algorithm 2; doc/theory.md §10.5, step 9):
 // with the pressures of the solve,

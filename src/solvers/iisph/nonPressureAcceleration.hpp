@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // IISPH procedure "predict advection", the non-pressure forces (Ihmsen et al. 2014,
 // Algorithm 2; doc/theory.md §10.2, step 2): gravity plus the viscosity model's pair terms (Morris

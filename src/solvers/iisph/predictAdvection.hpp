@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // IISPH procedure "predict advection" (Ihmsen et al. 2014, Algorithm 2, steps 3 to
 // 6; doc/theory.md §10.2), once the non-pressure accelerations a_np (gravity and viscosity) are

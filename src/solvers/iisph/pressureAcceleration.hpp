@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The pressure acceleration of IISPH (Ihmsen et al. 2014, Eq. 8; doc/theory.md §10.4), the
 // symmetric form over fluid and wall neighbours b alike,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // IISPH procedure "pressure solve" (Ihmsen et al. 2014, Algorithm 2; doc/theory.md §10.3, steps 7
 // and 8): the relaxed Jacobi iteration for the pressures that bring every fluid particle to the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The pressure solve of iisphSolver for a fully periodic domain (pressureSolver.freeSurface:
 // false), the projection of Cummins & Rudman (1999): a pressure Poisson equation

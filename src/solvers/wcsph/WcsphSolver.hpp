@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // WcsphSolver: weakly compressible SPH (seed Eq. 3-10..3-21). Density by the continuity
 // equation with delta-SPH diffusion, pressure by the Tait equation of state, the symmetric

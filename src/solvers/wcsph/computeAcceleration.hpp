@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The acceleration of every fluid particle, the momentum equation 3-11:
 //

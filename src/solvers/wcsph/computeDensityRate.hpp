@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The density rate of every fluid particle: the continuity equation 3-10 with the delta-SPH
 // density-diffusion term of models/corrections/DensityDiffusion.hpp,

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The broken-input corpus: each entry breaks one file of a small good case (base/) and runs an
 # application on it. Every entry must give exit status 1 (not a crash, not 0), one "Error:"
 # message naming the file, the line where the file has lines, and the expected words, and

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # checkCase is the solver's own set-up stopped before the first step: on a good case it exits 0
 # having written nothing (not even the function objects' postProcessing/), reports the time step
 # of each criterion with the values computed here by hand, and warns when the walls are thinner

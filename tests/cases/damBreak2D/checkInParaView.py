@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Opens a case's .pvd and 0/particles.vtp with ParaView and checks them against the case format.
 
 The expected particle count is computed here from system/particleDict by counting the lattice

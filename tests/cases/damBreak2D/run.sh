@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs the damBreak2D tutorial's Allrun on a copy (to t = 0.01 s), then opens its
 # 0/particles.vtp and .pvd in ParaView (etc/paraview/pvpython under Xvfb) and checks the point
 # count against the lattice counts of system/particleDict, the contract's array names, and that

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Function objects across a restart: the WCSPH dam break with a summary (every step), probes
 # (every 2 ms) and a surge front, run 0 -> 0.016 s in one go, and run 0 -> 0.012 s, its 0.012
 # directory then removed (as if the run had died after its last rows but before writing that

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Restart is bitwise: the dam break run 0 -> T in one go writes the same T/particles.vtp, byte
 # for byte, as 0 -> T/2 followed by startFrom: latestTime -> T. Checked for the default
 # (leapfrog, Adami walls) and for symplecticEuler with dynamic boundary particles, whose wall

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # etc/RunFunctions and etc/CleanFunctions behave as OpenFOAM's do: runApplication writes
 # log.<app> and does not run an application whose log exists; cleanCase removes results only.
 set -uo pipefail

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # What a run must not keep silent: an IISPH pressure solve or an implicit viscous solve that
 # stops at its iteration limit unconverged, and a WCSPH Mach number above 0.1, are warnings in
 # the log (the first three of each kind, with the time) and counted in the end summary

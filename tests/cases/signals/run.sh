@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # SIGTERM and SIGINT during a run: the solver writes the current state as a time directory and
 # exits with 128 + the signal; every time directory is whole (ParaView's reader opens each with
 # all particles), and the run then restarts from the newest one and finishes. A blow-up (here a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // core::Catalogue: one list of model types gives the names, the dispatch from a name to a type,
 // run-time creation through a base class, the unknown-name message with a did-you-mean, and the
 // warnings for keys of another model of the family.

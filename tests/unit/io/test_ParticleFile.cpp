@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "core/InputError.hpp"
 #include "core/Time.hpp"
 #include "io/ParticleFile.hpp"

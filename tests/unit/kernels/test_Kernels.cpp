@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Properties every kernel must have, in 2D and 3D (formulation §4): normalisation, positivity,
 // compact support, gradient = derivative, zero gradient sum and partition of unity on a lattice.
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Adami et al.'s wall pressure for an accelerating wall: with the fluid at rest above a wall
 // particle and zero fluid pressure, p_w = (g - a_w) . sum_f rho_f r_wf W_wf / sum_f W_wf, so a
 // wall accelerating upward at a carries (g + a) / g times the pressure of a wall at rest.

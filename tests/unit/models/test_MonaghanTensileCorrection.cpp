@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // models::MonaghanTensileCorrection, Monaghan's (2000) artificial pressure, seed Eqs. 3-14..3-18
 // (formulation §2.5-2.8, doc/theory.md §5.3):
 //

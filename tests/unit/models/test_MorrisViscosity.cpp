@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // MorrisViscosity::latticeMoment, the second moment of Morris's pair term on a square lattice
 // (1 for the exact Laplacian): it tends to 1 as the kernel spans more lattice points, eta^2
 // lowers it, and the lattice-corrected operator is exact on a quadratic field.

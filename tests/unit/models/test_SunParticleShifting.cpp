@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Sun et al. (2017) particle shifting (models/corrections/SunParticleShifting.hpp): it leaves a
 // regular lattice where it is, makes a disordered one more regular, and does not carry
 // particles out through a free surface.

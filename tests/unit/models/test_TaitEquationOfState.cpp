@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // eos::TaitEquationOfState, seed Eq. 3-12 (formulation §2.3, doc/theory.md §4):
 //
 //   p = p_bg + B [ (rho / rho0)^gamma - 1 ],   B = rho0 c0^2 / gamma,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The viscosity catalogue (models/viscosity/ViscosityModels.hpp): names, each model reading its
 // own keys, warnings for keys the chosen model ignores, the refusal of an implicit solve of a
 // model that is not linear; and Monaghan's artificial viscosity against its formula, its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Moving-wall motion laws (models/boundary/WallMotion.hpp): the displacement is the exact
 // integral of the velocity (steps of any size add up to the same motion), the velocity is the
 // derivative of the displacement, a table holds its end values, and bad tables are errors.

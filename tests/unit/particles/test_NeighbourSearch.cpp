@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The cell-list search must find exactly the pairs a brute-force search finds: random clouds in
 // 2D and 3D, with and without periodic directions, and lattices whose particles sit exactly on
 // cell faces.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Function objects on made-up particle sets with exact answers: probes interpolate a linear
 // field exactly inside the fluid and give nan far from it; surgeFront ignores a drop thrown
 // ahead of the body; summary adds up what it should; an unknown type lists the valid ones.

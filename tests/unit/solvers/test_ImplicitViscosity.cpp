@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The implicit viscous step (seed Eq. 3-22, solvers/common/ImplicitViscosity.hpp):
 // - a shear wave v_x = U sin(k y) on a periodic lattice decays in one step of size dt by
 //   1 / (1 + nu k^2 dt), the backward-Euler factor of nu lap v, within 2 %, for Morris and

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Start-up Couette flow: u(y) at t = 0.1, 0.3 and 1 s against the series solution
 (refdata/analytic.py, couette_transient), from the particles of the time directories, and the
 probes' velocity at five heights over time (postProcessing/profile/0/velocity.dat). Writes

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Martin & Moyce (1952) dam break: surge front Z = x/a against T = t sqrt(2g/a) (Table 2) and
 column height h/(2a) at the back wall against tau = t sqrt(g/a) (Table 6). Writes front.png and
 columnHeight.png and prints the errors the validation test checks.

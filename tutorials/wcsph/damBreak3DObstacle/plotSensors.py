@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Dam break against a box (SPHERIC Test 2): the pressures P1-P8 on the box (wallPressure
 function objects frontFace and topFace) and the water heights H1-H4 (freeSurfaceGauge heights)
 over time, and the surge front. Writes sensors.png and prints the first arrival of the water at

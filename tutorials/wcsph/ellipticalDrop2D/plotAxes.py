@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Elliptical drop: the semi-axes a (along x) and b (along y) of the particles of every time
 directory, from their second moments (a = 2 sqrt(<x^2>), b = 2 sqrt(<y^2>), mass-weighted;
 exact for a uniform ellipse), against Monaghan's solution (refdata/analytic.py,

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Hydrostatic tank: the pressure the function objects of system/sphDict measured, averaged
 over 1 s <= t <= 1.5 s, against p = rho0 g (H - y): the probes down the middle of the tank
 (postProcessing/profile/0/pressure.dat) and the floor sensor (postProcessing/floor/0/

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Lid-driven cavity: u on the vertical centreline x = 0.5 and v on the horizontal one y = 0.5,
 from the probes function objects (postProcessing/{vertical,horizontal}Centreline/0/velocity.dat,
 their last row), against Ghia, Ghia & Shin (1982), Tables I and II (refdata/). The Reynolds

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Start-up Poiseuille flow: u(y) at t = 0.0225, 0.1125 and 1 s against the series solution of
 Morris, Fox & Zhu (1997) (refdata/analytic.py). Writes profile.png and prints the errors
 relative to u_max, averaged along x."""

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Taylor-Green vortex: the kinetic energy per unit mass (postProcessing/run/0/summary.dat) and
 the largest speed (the time directories) against the exact decay, refdata/analytic.py
 (taylor_green_kinetic_energy: KE = U^2/4 exp(-4 nu k^2 t), max|v| = U exp(-2 nu k^2 t)).

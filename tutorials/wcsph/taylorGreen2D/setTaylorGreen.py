@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Sets the Taylor-Green vortex of t = 0 on the particles particleGen wrote to 0/particles.vtp:
 u = -U cos(kx) sin(ky), v = U sin(kx) cos(ky), p = -rho0 U^2 (cos 2kx + cos 2ky) / 4 (refdata/
 analytic.py, taylor_green_fields), the density of that pressure by the Tait equation (gamma 7,

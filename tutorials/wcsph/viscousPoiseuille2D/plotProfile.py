@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Viscous Poiseuille flow: the steady profile of the implicit run (this case) and of the
 explicit one (explicitRun/) against u = F y (L - y) / (2 nu) (refdata/analytic.py), with the
 steps, mean time steps and wall times their logs report. Writes profile.png."""
