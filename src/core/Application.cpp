@@ -14,7 +14,13 @@ int runApplication(const std::string& name, const std::string& purpose, int argc
     Arguments args;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
-        if ((a == "-case" || a == "--case") && i + 1 < argc) {
+        if (a == "-case" || a == "--case") {
+            if (i + 1 >= argc) {
+                std::cerr << "Error: " << name << ": " << a
+                          << " needs the case directory after it (usage: " << name
+                          << " [-case <dir>] [-version] [-help])\n";
+                return 1;
+            }
             args.caseDir = argv[++i];
         } else if (a == "-help" || a == "--help" || a == "-h") {
             std::cout << "Usage: " << name << " [-case <dir>] [-version] [-help]\n\n"

@@ -23,6 +23,7 @@
 //       radius: 0.0045            # sensor radius [m]; default dx
 //       writeInterval: 0.0005
 
+#include "core/Log.hpp"
 #include "models/boundary/AdamiWall.hpp"
 #include "postprocessing/FunctionObject.hpp"
 
@@ -50,6 +51,12 @@ public:
         const double radius =
             s.dict.template getOr<double>("radius", s.physics.dx, core::positive<double>());
         // Sample offsets on the sensor face.
+        if (std::abs(normal.norm() - 1.0) > 1e-6) {
+            core::warning(s.dict.file() + ":" + std::to_string(s.dict.line("normal")) + ": key '" +
+                          s.dict.keyPath("normal") + "': " + s.dict.found("normal") +
+                          " is not a unit vector (length " + core::formatNumber(normal.norm()) +
+                          "); the sensor uses its direction");
+        }
         const Vec n = normal.normalized();
         offsets_.push_back(Vec::Zero());
         if constexpr (Dim == 2) {

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Licence and version: LICENSE is the Apache License 2.0 and every source file (C++, CMake,
+# Licence, version and the options every application shares: LICENSE is the Apache License 2.0 and every source file (C++, CMake,
 # shell and Python) says so in an SPDX line near its top; every application's -version prints
 # the one version of CMakeLists.txt (and, built from a checkout, the commit git reports), its
 # banner starts with the same, and particleGen records it in particles.vtp's field data
-# (SluiceVersion, read back with VTK's Python reader).
+# (SluiceVersion, read back with VTK's Python reader); -case without a directory is an error
+# that says so.
 set -uo pipefail
 src="${SLUICE_DIR:?}"
 work=$(mktemp -d)
@@ -37,6 +38,9 @@ for app in particleGen checkCase wcsphSolver iisphSolver; do
     out=$("$app" -version 2>&1)
     status=$?
     check "$app -version prints '$app ($expected)'" '[ "$status" -eq 0 ] && [ "$out" = "$app ($expected)" ]'
+    err=$("$app" -case 2>&1)
+    status=$?
+    check "$app -case without a directory says so" '[ "$status" -eq 1 ] && [[ "$err" == "Error: $app: -case needs the case directory after it"* ]]'
     help=$("$app" -help 2>&1)
     check "$app -help lists -case, -version and -help" '[[ "$help" == *"-case <dir>"* ]] && [[ "$help" == *"-version"* ]] && [[ "$help" == *"-help"* ]]'
 done

@@ -99,3 +99,23 @@ TEST(FunctionObjectTypes, AnUnknownTypeListsTheValidOnes) {
               std::string::npos)
         << message;
 }
+
+TEST(WallPressure, ANormalThatIsNotAUnitVectorIsAWarning) {
+    const auto set = block();
+    testing::internal::CaptureStderr();
+    const auto rows = evaluate<WallPressure<2>>(
+        "type: wallPressure\npoints: [[0.1, 0.05]]\nnormal: [0, 2]\nradius: 0.01\n", set);
+    const std::string warnings = testing::internal::GetCapturedStderr();
+    EXPECT_NE(warnings.find("test:3: key 'normal': [0, 2] is not a unit vector (length 2); the "
+                            "sensor uses its direction"),
+              std::string::npos)
+        << warnings;
+    // ... and measures as with [0, 1].
+    const auto unit = evaluate<WallPressure<2>>(
+        "type: wallPressure\npoints: [[0.1, 0.05]]\nnormal: [0, 1]\nradius: 0.01\n", set);
+    EXPECT_EQ(rows, unit);
+    testing::internal::CaptureStderr();
+    evaluate<WallPressure<2>>(
+        "type: wallPressure\npoints: [[0.1, 0.05]]\nnormal: [0, 1]\nradius: 0.01\n", set);
+    EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
