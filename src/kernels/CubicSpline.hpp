@@ -15,13 +15,15 @@
 // Reference: J.J. Monaghan, J.C. Lattanzio (1985), A refined particle method for astrophysical
 // problems, Astron. Astrophys. 149:135-143.
 
+#include "kernels/KernelBase.hpp"
+
 #include <cmath>
 #include <numbers>
 
 namespace sluice::kernels {
 
 template <int Dim>
-class CubicSpline {
+class CubicSpline : public KernelBase<CubicSpline<Dim>> {
     static_assert(Dim == 2 || Dim == 3, "kernels are defined in 2D and 3D");
 
 public:
@@ -29,13 +31,8 @@ public:
     static constexpr double supportFactor = 2.0; ///< support radius / h
 
     explicit CubicSpline(double h)
-        : h_(h)
-        , invH_(1.0 / h)
-        , alpha_(Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h)
-                          : 1.0 / (std::numbers::pi * h * h * h)) {}
-
-    double h() const { return h_; }                             ///< smoothing length [m]
-    double supportRadius() const { return supportFactor * h_; } ///< [m]
+        : KernelBase<CubicSpline<Dim>>(h, Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h)
+                                                   : 1.0 / (std::numbers::pi * h * h * h)) {}
 
     /// W(r) [m^-d]
     double W(double r) const {
@@ -49,9 +46,6 @@ public:
         }
         return 0.0;
     }
-
-    /// dW/dr [m^-(d+1)]
-    double dWdr(double r) const { return F(r) * r; }
 
     /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
     double F(double r) const {
@@ -68,9 +62,8 @@ public:
     }
 
 private:
-    double h_;
-    double invH_;
-    double alpha_;
+    using KernelBase<CubicSpline<Dim>>::alpha_;
+    using KernelBase<CubicSpline<Dim>>::invH_;
 };
 
 } // namespace sluice::kernels

@@ -17,13 +17,15 @@
 // Reference: J.P. Morris, P.J. Fox, Y. Zhu (1997), Modeling low Reynolds number incompressible
 // flows using SPH, J. Comput. Phys. 136:214-226.
 
+#include "kernels/KernelBase.hpp"
+
 #include <cmath>
 #include <numbers>
 
 namespace sluice::kernels {
 
 template <int Dim>
-class QuinticSpline {
+class QuinticSpline : public KernelBase<QuinticSpline<Dim>> {
     static_assert(Dim == 2 || Dim == 3, "kernels are defined in 2D and 3D");
 
 public:
@@ -31,13 +33,9 @@ public:
     static constexpr double supportFactor = 3.0; ///< support radius / h
 
     explicit QuinticSpline(double h)
-        : h_(h)
-        , invH_(1.0 / h)
-        , alpha_(Dim == 2 ? 7.0 / (478.0 * std::numbers::pi * h * h)
-                          : 1.0 / (120.0 * std::numbers::pi * h * h * h)) {}
-
-    double h() const { return h_; }                             ///< smoothing length [m]
-    double supportRadius() const { return supportFactor * h_; } ///< [m]
+        : KernelBase<QuinticSpline<Dim>>(h, Dim == 2
+                                                ? 7.0 / (478.0 * std::numbers::pi * h * h)
+                                                : 1.0 / (120.0 * std::numbers::pi * h * h * h)) {}
 
     /// W(r) [m^-d]
     double W(double r) const {
@@ -54,9 +52,6 @@ public:
         }
         return alpha_ * w;
     }
-
-    /// dW/dr [m^-(d+1)]
-    double dWdr(double r) const { return F(r) * r; }
 
     /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
     double F(double r) const {
@@ -85,9 +80,8 @@ private:
     }
     static double pow5(double x) { return pow4(x) * x; }
 
-    double h_;
-    double invH_;
-    double alpha_;
+    using KernelBase<QuinticSpline<Dim>>::alpha_;
+    using KernelBase<QuinticSpline<Dim>>::invH_;
 };
 
 } // namespace sluice::kernels

@@ -14,13 +14,15 @@
 // Reference: H. Wendland (1995), Piecewise polynomial, positive definite and compactly supported
 // radial functions of minimal degree, Adv. Comput. Math. 4:389-396.
 
+#include "kernels/KernelBase.hpp"
+
 #include <cmath>
 #include <numbers>
 
 namespace sluice::kernels {
 
 template <int Dim>
-class WendlandC2 {
+class WendlandC2 : public KernelBase<WendlandC2<Dim>> {
     static_assert(Dim == 2 || Dim == 3, "kernels are defined in 2D and 3D");
 
 public:
@@ -28,13 +30,8 @@ public:
     static constexpr double supportFactor = 2.0; ///< support radius / h
 
     explicit WendlandC2(double h)
-        : h_(h)
-        , invH_(1.0 / h)
-        , alpha_(Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
-                          : 21.0 / (16.0 * std::numbers::pi * h * h * h)) {}
-
-    double h() const { return h_; }                             ///< smoothing length [m]
-    double supportRadius() const { return supportFactor * h_; } ///< [m]
+        : KernelBase<WendlandC2<Dim>>(h, Dim == 2 ? 7.0 / (4.0 * std::numbers::pi * h * h)
+                                                  : 21.0 / (16.0 * std::numbers::pi * h * h * h)) {}
 
     /// W(r) [m^-d]
     double W(double r) const {
@@ -47,9 +44,6 @@ public:
         return alpha_ * t2 * t2 * (2.0 * q + 1.0);
     }
 
-    /// dW/dr [m^-(d+1)]
-    double dWdr(double r) const { return F(r) * r; }
-
     /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
     double F(double r) const {
         const double q = r * invH_;
@@ -61,9 +55,8 @@ public:
     }
 
 private:
-    double h_;
-    double invH_;
-    double alpha_;
+    using KernelBase<WendlandC2<Dim>>::alpha_;
+    using KernelBase<WendlandC2<Dim>>::invH_;
 };
 
 } // namespace sluice::kernels

@@ -18,13 +18,15 @@
 // H. Aly (2012), Improving convergence in smoothed particle hydrodynamics simulations without
 // pairing instability, Mon. Not. R. Astron. Soc. 425:1068-1082.
 
+#include "kernels/KernelBase.hpp"
+
 #include <cmath>
 #include <numbers>
 
 namespace sluice::kernels {
 
 template <int Dim>
-class WendlandC4 {
+class WendlandC4 : public KernelBase<WendlandC4<Dim>> {
     static_assert(Dim == 2 || Dim == 3, "kernels are defined in 2D and 3D");
 
 public:
@@ -32,13 +34,9 @@ public:
     static constexpr double supportFactor = 2.0; ///< support radius / h
 
     explicit WendlandC4(double h)
-        : h_(h)
-        , invH_(1.0 / h)
-        , alpha_(Dim == 2 ? 9.0 / (4.0 * std::numbers::pi * h * h)
-                          : 495.0 / (256.0 * std::numbers::pi * h * h * h)) {}
-
-    double h() const { return h_; }                             ///< smoothing length [m]
-    double supportRadius() const { return supportFactor * h_; } ///< [m]
+        : KernelBase<WendlandC4<Dim>>(h, Dim == 2
+                                             ? 9.0 / (4.0 * std::numbers::pi * h * h)
+                                             : 495.0 / (256.0 * std::numbers::pi * h * h * h)) {}
 
     /// W(r) [m^-d]
     double W(double r) const {
@@ -50,9 +48,6 @@ public:
         const double t2 = t * t;
         return alpha_ * t2 * t2 * t2 * ((35.0 / 12.0 * q + 3.0) * q + 1.0);
     }
-
-    /// dW/dr [m^-(d+1)]
-    double dWdr(double r) const { return F(r) * r; }
 
     /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
     double F(double r) const {
@@ -66,9 +61,8 @@ public:
     }
 
 private:
-    double h_;
-    double invH_;
-    double alpha_;
+    using KernelBase<WendlandC4<Dim>>::alpha_;
+    using KernelBase<WendlandC4<Dim>>::invH_;
 };
 
 } // namespace sluice::kernels

@@ -23,6 +23,8 @@
 
 #include "postprocessing/FunctionObject.hpp"
 
+#include <stdexcept>
+
 namespace sluice::postprocessing {
 
 template <int Dim>
@@ -32,6 +34,10 @@ public:
     using Vec = Eigen::Matrix<double, Dim, 1>;
 
     explicit Forces(const Setup<Dim>& s) {
+        if (!s.physics.pairAcceleration) {
+            throw std::logic_error(
+                "forces needs the solver's pair term (Physics::pairAcceleration)");
+        }
         s.dict.warnUnknownKeys({"type", "writeInterval", "region"});
         const auto regionName = s.dict.template get<std::string>("region");
         std::string names;
@@ -42,7 +48,8 @@ public:
             }
         }
         if (region_.name.empty()) {
-            s.dict.failWith("region", "unknown region '" + regionName + "'; the particles' regions: " +
+            s.dict.failWith("region", "unknown region '" + regionName +
+                                          "'; the particles' regions: " +
                                           (names.empty() ? "none recorded (regenerate the "
                                                            "particles with particleGen)"
                                                          : names));

@@ -41,9 +41,7 @@ struct Physics {
     };
     using PairAccelerationFunction =
         std::function<PairAcceleration(std::size_t fluid, std::size_t neighbour)>;
-    PairAccelerationFunction pairAcceleration = [](std::size_t, std::size_t) {
-        return PairAcceleration{};
-    };
+    PairAccelerationFunction pairAcceleration; ///< the solver's; forces refuses to run without
 };
 
 /// The state a function object measures: the particles, a cell list of their positions (for

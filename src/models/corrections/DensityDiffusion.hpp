@@ -21,7 +21,6 @@
 #include "models/corrections/MolteniColagrossiDiffusion.hpp"
 #include "models/corrections/NoDiffusion.hpp"
 
-#include <type_traits>
 
 namespace sluice::models {
 
@@ -35,16 +34,13 @@ struct DiffusionParameters {
     double rho0OverC02; ///< rho0 / c0^2 [kg s^2/m^5]
 };
 
-/// The term's share of fluid neighbour b in d rho_a / dt [kg/(m^3 s)].
+/// The term's share of fluid neighbour b in d rho_a / dt [kg/(m^3 s)]; a pair loop skips the
+/// call for NoDiffusion (if constexpr), so that model costs nothing there.
 template <class Model, class Vec>
 double densityDiffusion(const DiffusionParameters& p, double rhoa, double rhob, double mb,
                         const Vec& rab, double r2, const Vec& gradW, const Vec& gravity) {
-    if constexpr (std::is_same_v<Model, NoDiffusion>) {
-        return 0.0;
-    } else {
-        const double d = Model::difference(rhoa, rhob, rab, gravity, p.rho0OverC02);
-        return p.scale * d * rab.dot(gradW) / (r2 + p.eta2) * mb / rhob;
-    }
+    const double d = Model::difference(rhoa, rhob, rab, gravity, p.rho0OverC02);
+    return p.scale * d * rab.dot(gradW) / (r2 + p.eta2) * mb / rhob;
 }
 
 } // namespace sluice::models

@@ -26,8 +26,6 @@ public:
         return {};
     }
 
-    NoViscosity() = default;
-    NoViscosity(double, double, double) {}
     template <class Vec>
     Vec pair(double, double, double, const Vec&, double, const Vec&, const Vec&) const {
         return Vec::Zero();

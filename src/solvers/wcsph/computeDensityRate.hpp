@@ -46,9 +46,11 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
             const Vec gradW = W.F(std::sqrt(r2)) * rab;
             const double mb = set.mass[b];
             rate += models::ContinuityEquation::pair(mb, Vec(va - set.velocity[b]), gradW);
-            if (set.kindOf(b) == particles::Kind::fluid) {
-                rate += models::densityDiffusion<Diffusion>(p, rhoa, set.density[b], mb, rab, r2,
-                                                            gradW, gravity);
+            if constexpr (!std::is_same_v<Diffusion, models::NoDiffusion>) {
+                if (set.kindOf(b) == particles::Kind::fluid) {
+                    rate += models::densityDiffusion<Diffusion>(p, rhoa, set.density[b], mb, rab,
+                                                                r2, gradW, gravity);
+                }
             }
         }
         densityRate[a] = rate;
