@@ -75,10 +75,12 @@ SphDict readSphDict(const std::filesystem::path& file) {
     }
 
     const auto kernel = dict.subDictOrEmpty("kernel");
-    kernel.warnUnknownKeys({"type", "smoothingLengthRatio"});
+    kernel.warnUnknownKeys({"type", "smoothingLengthRatio", "latticeCorrection"});
     s.kernel.type = kernel.getChoiceOr("type", kernels::kernelNames(), s.kernel.type);
     s.kernel.smoothingLengthRatio = kernel.getOr<double>(
         "smoothingLengthRatio", s.kernel.smoothingLengthRatio, core::positive<double>());
+    s.kernel.latticeCorrection =
+        kernel.getOr<bool>("latticeCorrection", s.kernel.latticeCorrection);
     if (s.kernel.smoothingLengthRatio < 1.0 || s.kernel.smoothingLengthRatio > 2.5) {
         core::warning(
             s.file + ":" + std::to_string(kernel.line("smoothingLengthRatio")) +
@@ -125,7 +127,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
 
     const auto ps = dict.subDictOrEmpty("pressureSolver");
     ps.warnUnknownKeys({"relaxation", "maxDensityError", "minIterations", "maxIterations",
-                        "freeSurface", "relativeTolerance"});
+                        "freeSurface", "relativeTolerance", "warmStart"});
     auto& p = s.pressureSolver;
     p.relaxation = ps.getOr<double>("relaxation", p.relaxation, core::inHalfOpenRange(0.0, 1.0));
     p.maxDensityError =
@@ -133,6 +135,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
     p.minIterations = ps.getOr<int>("minIterations", p.minIterations, core::nonNegative<int>());
     p.maxIterations = ps.getOr<int>("maxIterations", p.maxIterations, core::positive<int>());
     p.freeSurface = ps.getOr<bool>("freeSurface", p.freeSurface);
+    p.warmStart = ps.getOr<double>("warmStart", p.warmStart, core::inClosedRange(0.0, 1.0));
     p.relativeTolerance =
         ps.getOr<double>("relativeTolerance", p.relativeTolerance, core::inOpenRange(0.0, 1.0));
     if (p.minIterations > p.maxIterations) {

@@ -35,7 +35,8 @@ struct SphDict {
 
     struct Kernel {
         std::string type = "wendlandC2";
-        double smoothingLengthRatio = 1.3; ///< h / dx
+        double smoothingLengthRatio = 1.39; ///< h / dx (doc/theory.md §5.4)
+        bool latticeCorrection = true;      ///< the pressure gradient's lattice scale (§5.3)
     } kernel;
 
     struct EquationOfState {
@@ -67,6 +68,7 @@ struct SphDict {
         int maxIterations = 100;
         bool freeSurface = true;         ///< false: a fully periodic domain (iisph/projectPressure)
         double relativeTolerance = 1e-4; ///< freeSurface false: GMRES's residual over the source
+        double warmStart = 0.5;          ///< first iterate / last step's pressure (pressureSolve)
     } pressureSolver;
 
     /// The model's own keys it reads itself (models/corrections/ParticleShifting.hpp).

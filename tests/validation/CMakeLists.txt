@@ -26,3 +26,5 @@ sluice_validation_test(test_validation_taylorGreen 900 test_taylorGreen.cpp)
 sluice_validation_test(test_validation_cavity 600 test_cavity.cpp)
 sluice_validation_test(test_validation_ellipticalDrop 600 test_ellipticalDrop.cpp)
 sluice_validation_test(test_validation_damBreak3D 600 test_damBreak3D.cpp)
+# Water at rest with the defaults, and the lattice's stability under pressure (about 1 minute).
+sluice_validation_test(test_validation_tankAtRest 600 test_tankAtRest.cpp)

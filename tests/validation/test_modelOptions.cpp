@@ -10,6 +10,7 @@
 //   sums vanish, and that much on a jittered one.
 
 #include "ValidationCase.hpp"
+#include "kernels/LatticeSum.hpp"
 #include "kernels/WendlandC2.hpp"
 #include "models/viscosity/MorrisViscosity.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
@@ -124,6 +125,7 @@ TEST(ModelOptions, BackgroundPressureActsOnlyWhereTheGradientSumsDoNot) {
     const auto x = writeBox(c, jitter);
     const kernels::WendlandC2<2> W(hOverDx * dx);
     const double m = rho0 * dx * dx;
+    const double latticeScale = 1.0 / kernels::latticeGradientMoment<2>(W, dx);
     double worst = 0.0, largestChange = 0.0;
     for (std::size_t a = 0; a < x.size(); ++a) {
         Vec2 sum = Vec2::Zero();
@@ -136,7 +138,8 @@ TEST(ModelOptions, BackgroundPressureActsOnlyWhereTheGradientSumsDoNot) {
                 sum += m * W.F(r.norm()) * r;
             }
         }
-        const Vec2 expected = -2.0 * pBackground / (rho0 * rho0) * sum;
+        // times the pressure gradient's lattice scale (kernel.latticeCorrection, the default)
+        const Vec2 expected = -2.0 * pBackground / (rho0 * rho0) * latticeScale * sum;
         worst = std::max(worst, (jittered[a] - jittered0[a] - expected).norm());
         largestChange = std::max(largestChange, expected.norm());
     }

@@ -147,8 +147,8 @@ TEST(IisphPoiseuille, ClearyMatchesTheStartUpSolutionAndConverges) {
 }
 
 TEST(WcsphPoiseuille, ClearyDefaultFactorIsCalibratedIn3D) {
-    // Plates normal to y, periodic in x and z over 8 dx, L/dx = 10, h/dx = 1.3, clearyFactor
-    // left at its 3D default.
+    // Plates normal to y, periodic in x and z over 8 dx, L/dx = 10, h/dx = 1.3 (where the
+    // factor was calibrated; the default h/dx was 1.3 then), clearyFactor left at its 3D default.
     const double dx = L / 10;
     const std::string box =
         "{min: [0, 0, 0], max: [" + exact(8 * dx) + ", 0.001, " + exact(8 * dx) + "]";
@@ -162,7 +162,8 @@ TEST(WcsphPoiseuille, ClearyDefaultFactorIsCalibratedIn3D) {
           "density: 1000\nkinematicViscosity: 1.0e-6\nsoundSpeed: 0.01\ngravity: [2.0e-4, 0, 0]\n"},
          {"system/sphDict", "solver: wcsph\ndimensions: 3\ndomain: {min: [0, -4.0e-4, 0], max: [" +
                                 exact(8 * dx) + ", 1.4e-3, " + exact(8 * dx) +
-                                "], periodic: [x, z]}\nviscosity: {model: cleary}\n"
+                                "], periodic: [x, z]}\nkernel: {smoothingLengthRatio: 1.3}\n"
+                                "viscosity: {model: cleary}\n"
                                 "densityDiffusion: {model: molteniColagrossi}\ntime: {endTime: "
                                 "1.0, writeInterval: 0.5}\n"}});
     c.generate<3>();

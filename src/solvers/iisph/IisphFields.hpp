@@ -3,6 +3,8 @@
 // The per-particle arrays of the IISPH step (Ihmsen et al. 2014; doc/theory.md §10), shared by its
 // stages computeDensity, predictAdvection, pressureSolve and integration.
 
+#include "models/pressure/SymmetricPressureGradient.hpp"
+
 #include <Eigen/Core>
 
 #include <vector>
@@ -18,6 +20,7 @@ struct IisphFields {
     std::vector<double> aii;                  ///< diagonal of the pressure system [kg/(Pa m^3)]
     std::vector<Vec> pressureAcceleration;    ///< a^p of the current pressures [m/s^2]
     std::vector<double> nextPressure;         ///< p^{l+1} [Pa]
+    models::SymmetricPressureGradient pressureGradient; ///< Eq. 3-13 with its lattice scale
 
     void resize(std::size_t n) {
         nonPressureAcceleration.assign(n, Vec::Zero());

@@ -53,6 +53,8 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
 
     const std::size_t n = set_.size();
     fields_.resize(n);
+    fields_.pressureGradient = models::SymmetricPressureGradient::forLattice<Dim>(
+        W_, dx_, data.sph.kernel.latticeCorrection);
     viscousVelocity_.assign(n, Vec::Zero());
     fluidCount_ = solvers::fluidCount(set_);
     setIncompressibleMasses();
@@ -100,7 +102,8 @@ void IisphSolver<Dim, Kernel>::setUpPressureSolve(const io::SphDict& sph, std::o
                "in our tests, and the solver halves the relaxation when it does\n";
     }
     pressureSettings_ = {sph.pressureSolver.relaxation, sph.pressureSolver.maxDensityError,
-                         sph.pressureSolver.minIterations, sph.pressureSolver.maxIterations};
+                         sph.pressureSolver.minIterations, sph.pressureSolver.maxIterations,
+                         sph.pressureSolver.warmStart};
     if (!sph.pressureSolver.freeSurface) {
         const bool periodic =
             domain_ && std::all_of(domain_->periodic.begin(), domain_->periodic.end(),
@@ -159,7 +162,10 @@ void IisphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
         << "  particle mass rho0 dx^d = " << core::formatNumber(mass)
         << " kg, lattice kernel sum dx^d sum W = " << core::formatNumber(sigma_) << "\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
-        << " m, support radius " << core::formatNumber(W_.supportRadius()) << " m\n"
+        << " m, support radius " << core::formatNumber(W_.supportRadius())
+        << " m, pressure gradient lattice scale "
+        << core::formatNumber(fields_.pressureGradient.latticeScale)
+        << (sph.kernel.latticeCorrection ? " (latticeCorrection)" : " (none)") << "\n"
         << (projection_
                 ? "  pressure solve: no free surface, GMRES on a compact Laplacian to a relative "
                   "residual of " +
@@ -335,8 +341,9 @@ IisphSolver<Dim, Kernel>::pairAcceleration(std::size_t i, std::size_t b) const {
     const Vec gradW = W_.F(std::sqrt(r2)) * rib;
     const double rhoi = set_.density[i];
     typename postprocessing::Physics<Dim>::PairAcceleration p;
-    p.pressure = iisph::pressurePair(set_.mass[b], set_.pressure[i] / (rhoi * rhoi),
-                                     set_.pressure[b], set_.density[b], gradW);
+    p.pressure = iisph::pressurePair(fields_.pressureGradient, set_.mass[b],
+                                     set_.pressure[i] / (rhoi * rhoi), set_.pressure[b],
+                                     set_.density[b], gradW);
     p.viscous = models::withViscosity(viscosity_, [&](const auto& viscosity) -> Vec {
         return viscosity.pair(set_.mass[b], rhoi, set_.density[b], rib, r2,
                               Vec(set_.velocity[i] - viscousVelocity_[b]), gradW);

@@ -17,13 +17,15 @@ namespace sluice::iisph {
 
 /// Neighbour b's term in a^p_i, p_i / rho_i^2 = pi: Eq. 3-13 without a tensile term.
 template <class Vec>
-Vec pressurePair(double mb, double pi, double pb, double rhob, const Vec& gradW) {
-    return models::SymmetricPressureGradient::pair(mb, pi, pb / (rhob * rhob), 0.0, gradW);
+Vec pressurePair(const models::SymmetricPressureGradient& gradient, double mb, double pi, double pb,
+                 double rhob, const Vec& gradW) {
+    return gradient.pair(mb, pi, pb / (rhob * rhob), 0.0, gradW);
 }
 
 template <int Dim>
 void pressureAcceleration(const particles::ParticleSet<Dim>& set,
                           const particles::NeighbourSearch<Dim>& search, const PairKernels<Dim>& k,
+                          const models::SymmetricPressureGradient& gradient,
                           const std::vector<double>& pressure,
                           std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
@@ -41,7 +43,7 @@ void pressureAcceleration(const particles::ParticleSet<Dim>& set,
         Vec a = Vec::Zero();
         for (std::size_t j = 0; j < list.size(); ++j) {
             const auto b = list[j];
-            a += pressurePair(set.mass[b], pi, pressure[b], set.density[b], gradients[j]);
+            a += pressurePair(gradient, set.mass[b], pi, pressure[b], set.density[b], gradients[j]);
         }
         acceleration[i] = a;
     }

@@ -4,6 +4,7 @@
 #include "core/Dictionary.hpp"
 #include "core/Log.hpp"
 #include "io/TimeDirectories.hpp"
+#include "kernels/LatticeStability.hpp"
 #include "models/boundary/WallTreatments.hpp"
 #include "models/corrections/DensityDiffusion.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
@@ -32,6 +33,8 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , tensile_(data.sph.tensileCorrection.stabilityDegree,
                data.sph.tensileCorrection.stabilityPositiveFactor,
                data.sph.tensileCorrection.stabilityNegativeFactor, W_.W(data.particleSpacing))
+    , pressureGradient_(models::SymmetricPressureGradient::forLattice<Dim>(
+          W_, data.particleSpacing, data.sph.kernel.latticeCorrection))
     , scheme_(data.sph.integrator.type == "symplecticEuler" ? integration::Scheme::symplecticEuler
                                                             : integration::Scheme::leapfrog)
     , viscosity_(solvers::createViscosity(data, W_))
@@ -154,13 +157,48 @@ void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& d
 }
 
 template <int Dim, class Kernel>
+std::string WcsphSolver<Dim, Kernel>::latticeStability() const {
+    // doc/theory.md §5.4 at the largest pressure of the case at rest: the background pressure
+    // plus the hydrostatic pressure rho0 |g| H under the fluid's height H along gravity.
+    double low = std::numeric_limits<double>::max();
+    double high = std::numeric_limits<double>::lowest();
+    const double g = gravity_.norm();
+    for (std::size_t i = 0; i < set_.size(); ++i) {
+        if (set_.kindOf(i) == particles::Kind::fluid && g > 0.0) {
+            const double depth = set_.position[i].dot(gravity_) / g;
+            low = std::min(low, depth);
+            high = std::max(high, depth);
+        }
+    }
+    const double H = high >= low ? high - low + dx_ : 0.0;
+    const double P = eos_.backgroundPressure() + eos_.restDensity() * g * H;
+    const auto mode = kernels::latticeInstability<Dim>(
+        W_, dx_, P, eos_.restDensity(), eos_.soundSpeed(), pressureGradient_.latticeScale);
+    std::string text =
+        "lattice stability (doc/theory.md §5.4) at P = " + core::formatNumber(P) + " Pa: ";
+    if (mode.growthRate <= 0.0) {
+        return text + "stable";
+    }
+    std::string k;
+    for (int d = 0; d < Dim; ++d) {
+        k += (d ? ", " : "") + core::formatNumber(mode.wavevector[d] * dx_ / M_PI);
+    }
+    return text + "a lattice mode grows at " + core::formatNumber(mode.growthRate) +
+           " /s (k dx / pi = (" + k + ")); a case at rest may not stay at rest";
+}
+
+template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
                                            const solvers::CaseData<Dim>& data) const {
     const auto& sph = data.sph;
     log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << set_.size() - fluidCount_
         << " wall particles, dx = " << core::formatNumber(dx_) << " m\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
-        << " m, support radius " << core::formatNumber(W_.supportRadius()) << " m\n"
+        << " m, support radius " << core::formatNumber(W_.supportRadius())
+        << " m, pressure gradient lattice scale "
+        << core::formatNumber(pressureGradient_.latticeScale)
+        << (sph.kernel.latticeCorrection ? " (latticeCorrection)" : " (none)") << "\n"
+        << "  " << latticeStability() << "\n"
         << "  soundSpeed c0 = " << core::formatNumber(eos_.soundSpeed()) << " m/s ("
         << data.soundSpeedReason << ")\n"
         << "  equation of state: Tait, gamma = " << core::formatNumber(eos_.pressureDegree())
@@ -437,7 +475,8 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
         pOverRho2_[i] = P / (rho * rho);
         tensileR_[i] = tensile_.coefficient(P, rho);
     }
-    const AccelerationInputs<Dim> in{set_, search_, viscousVelocity_, pOverRho2_, tensileR_, eta2_};
+    const AccelerationInputs<Dim> in{set_,      search_, viscousVelocity_, pOverRho2_,
+                                     tensileR_, eta2_,   pressureGradient_};
     // Implicit viscosity is not part of the acceleration: solveViscosity applies it.
     static const models::ViscosityModel none = models::NoViscosity{};
     maxViscousRate_ =
@@ -452,7 +491,8 @@ typename postprocessing::Physics<Dim>::PairAcceleration
 WcsphSolver<Dim, Kernel>::pairAcceleration(std::size_t a, std::size_t b) const {
     // The term of the last computeAcceleration: its P / rho^2, R_a and viscous velocities
     // (viscousVelocity_[a] is the fluid particle's velocity then).
-    const AccelerationInputs<Dim> in{set_, search_, viscousVelocity_, pOverRho2_, tensileR_, eta2_};
+    const AccelerationInputs<Dim> in{set_,      search_, viscousVelocity_, pOverRho2_,
+                                     tensileR_, eta2_,   pressureGradient_};
     return models::withViscosity(viscosity_, [&](const auto& viscosity) {
         const auto t =
             wcsph::pairTerms(in, W_, viscosity, tensile_, tensile_.enabled(), set_.position[a],

@@ -26,6 +26,7 @@
 #include "models/corrections/ParticleShifting.hpp"
 #include "models/eos/TaitEquationOfState.hpp"
 #include "models/pressure/MonaghanTensileCorrection.hpp"
+#include "models/pressure/SymmetricPressureGradient.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "postprocessing/FunctionObjects.hpp"
 #include "solvers/common/CaseSetup.hpp"
@@ -81,6 +82,7 @@ private:
     void createArkode(const solvers::CaseData<Dim>& data);
     void startAcceleration(const solvers::CaseData<Dim>& data);
     void writeBanner(std::ostream& log, const solvers::CaseData<Dim>& data) const;
+    std::string latticeStability() const;
     // The stages of a step, in order.
     void kick(double dt);
     void updateDensity(double dt);
@@ -129,6 +131,7 @@ private:
     std::optional<particles::PeriodicDomain<Dim>> domain_;
     eos::TaitEquationOfState eos_;
     models::MonaghanTensileCorrection tensile_;
+    models::SymmetricPressureGradient pressureGradient_; ///< Eq. 3-13, kernel.latticeCorrection
     std::unique_ptr<models::WallTreatment<Dim, Kernel>> walls_;
     std::unique_ptr<solvers::ImplicitViscosity<Dim>> implicitViscosity_; ///< when implicit
     typename solvers::ImplicitViscosity<Dim>::Result lastViscousSolve_;

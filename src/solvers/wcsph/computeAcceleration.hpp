@@ -31,6 +31,7 @@ struct AccelerationInputs {
     const std::vector<double>& pOverRho2;    ///< P / rho^2, P absolute [Pa m^6/kg^2]
     const std::vector<double>& tensileR;     ///< R_a of Eq. 3-17
     double eta2;                             ///< [m^2]
+    models::SymmetricPressureGradient pressureGradient; ///< Eq. 3-13 with its lattice scale
 };
 
 /// The two parts of neighbour b's term in dv_a/dt, and its viscous rate.
@@ -59,7 +60,7 @@ pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& v
     const double mb = set.mass[b];
     const double tension = withTensile ? tensile.pairTerm(Ra, in.tensileR[b], W.W(r)) : 0.0;
     const Vec vab = va - in.viscousVelocity[b];
-    return {models::SymmetricPressureGradient::pair(mb, pa, in.pOverRho2[b], tension, gradW),
+    return {in.pressureGradient.pair(mb, pa, in.pOverRho2[b], tension, gradW),
             viscosity.pair(mb, rhoa, set.density[b], rab, r2, vab, gradW),
             std::abs(vab.dot(rab)) / (r2 + in.eta2)};
 }

@@ -72,7 +72,9 @@ TEST(SphDict, DefaultsAndChecks) {
     const auto s = io::readSphDict(f);
     EXPECT_EQ(s.solver, "wcsph");
     EXPECT_EQ(s.kernel.type, "wendlandC2");
-    EXPECT_DOUBLE_EQ(s.kernel.smoothingLengthRatio, 1.3);
+    EXPECT_DOUBLE_EQ(s.kernel.smoothingLengthRatio, 1.39);
+    EXPECT_TRUE(s.kernel.latticeCorrection);
+    EXPECT_DOUBLE_EQ(s.pressureSolver.warmStart, 0.5);
     EXPECT_DOUBLE_EQ(s.time.endTime, 0.5);
     EXPECT_DOUBLE_EQ(s.time.courantNumber, 0.25);
     EXPECT_FALSE(s.time.fixedDeltaT);
@@ -111,6 +113,7 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(annotated.solver, defaults.solver);
     EXPECT_EQ(annotated.kernel.type, defaults.kernel.type);
     EXPECT_EQ(annotated.kernel.smoothingLengthRatio, defaults.kernel.smoothingLengthRatio);
+    EXPECT_EQ(annotated.kernel.latticeCorrection, defaults.kernel.latticeCorrection);
     EXPECT_EQ(annotated.equationOfState.model, defaults.equationOfState.model);
     EXPECT_EQ(annotated.equationOfState.pressureDegree, defaults.equationOfState.pressureDegree);
     EXPECT_EQ(annotated.equationOfState.backgroundPressure,
@@ -133,6 +136,7 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(annotated.pressureSolver.maxDensityError, defaults.pressureSolver.maxDensityError);
     EXPECT_EQ(annotated.pressureSolver.minIterations, defaults.pressureSolver.minIterations);
     EXPECT_EQ(annotated.pressureSolver.maxIterations, defaults.pressureSolver.maxIterations);
+    EXPECT_EQ(annotated.pressureSolver.warmStart, defaults.pressureSolver.warmStart);
     EXPECT_EQ(annotated.time.startFrom, defaults.time.startFrom);
     EXPECT_EQ(annotated.time.endTime, defaults.time.endTime);
     EXPECT_EQ(annotated.time.writeInterval, defaults.time.writeInterval);

@@ -1,2 +1,2 @@
 # SPDX-License-Identifier: Apache-2.0
-sluice_unit_test(kernels test_Kernels.cpp)
+sluice_unit_test(kernels test_Kernels.cpp test_LatticeStability.cpp)

@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: Apache-2.0
+// Water at rest with every default of system/sphDict (issue 20, item 4; doc/theory.md §5.3,
+// §5.4; doc/validation.md, "A tank at rest"):
+//
+// - LatticeStability: WCSPH particles on a periodic lattice under a uniform pressure of 4 kPa
+//   (no gravity, no walls) seeded with a velocity noise of 1e-6 m/s. Where the linear analysis
+//   of kernels/LatticeStability.hpp finds a growing mode, the solver's largest speed grows at
+//   its rate (within 15 %); where it finds none (the default h/dx 1.39), it does not grow.
+// - TankAtRest: water in a tank open at the top, started from the hydrostatic state, with the
+//   default kernel, h/dx, lattice correction, viscosity, diffusion and walls, WCSPH (IISPH with
+//   its defaults does not stay at rest yet: iisph/pressureSolve.hpp). Aims of issue 20:
+//   the largest speed over 0.5 s <= t <= 1 s stays below 1 % of sqrt(g H), and the bottom
+//   row's pressure averaged over the same time is within 0.5 % of the weight it carries
+//   (g times the fluid mass above its centre, over the tank's floor area).
+
+#include "ValidationCase.hpp"
+#include "ValidationResults.hpp"
+#include "kernels/LatticeStability.hpp"
+#include "kernels/WendlandC2.hpp"
+#include "solvers/iisph/IisphSolver.hpp"
+#include "solvers/wcsph/WcsphSolver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+using namespace sluice;
+
+namespace {
+
+std::string periodicBox(double ratio) {
+    return "solver: wcsph\ndimensions: 2\n"
+           "domain: {min: [0, 0], max: [0.4, 0.4], periodic: [x, y]}\n"
+           "kernel: {smoothingLengthRatio: " +
+           validation::exact(ratio) +
+           "}\n"
+           "equationOfState: {backgroundPressure: 4000}\n"
+           "time: {endTime: 1.0, writeInterval: 0.1}\n";
+}
+
+struct Growth {
+    double predicted; ///< [1/s]
+    double measured;  ///< [1/s]: the slope of log(max speed) from 1e-5 to 1e-3 m/s; 0: none
+    double finalSpeed;
+};
+
+Growth latticeGrowth(double ratio) {
+    const double dx = 0.01, rho0 = 1000.0, c0 = 28.0, P = 4000.0;
+    validation::ValidationCase c(
+        "latticeStability",
+        {{"system/sphDict", periodicBox(ratio)},
+         {"system/particleDict", "dimensions: 2\nparticleSpacing: 0.01\nregions:\n  - name: water\n"
+                                 "    kind: fluid\n    box: {min: [0, 0], max: [0.4, 0.4]}\n"},
+         {"constant/fluidProperties", "density: 1000\nkinematicViscosity: 1.0e-6\nsoundSpeed: 28\n"
+                                      "gravity: [0, 0]\n"}});
+    c.generate<2>();
+    auto data = c.load<2>();
+    std::mt19937 random(1);
+    std::normal_distribution<double> noise(0.0, 1e-6);
+    for (auto& v : data.start.particles.velocity) {
+        v = Eigen::Vector2d(noise(random), noise(random));
+    }
+    std::stringstream log;
+    wcsph::WcsphSolver<2, kernels::WendlandC2<2>> solver(std::move(data), log);
+    const kernels::WendlandC2<2> W(ratio * dx);
+    Growth g{kernels::latticeInstability<2>(W, dx, P, rho0, c0,
+                                            1.0 / kernels::latticeGradientMoment<2>(W, dx))
+                 .growthRate,
+             0.0, 0.0};
+    // The rate: a least-squares slope of log(max speed) over the steps where it is between
+    // 1e-4 and 3e-3 m/s, after 4.6 e-foldings of the fastest mode (so that it dominates the
+    // seed's slower ones) and before the flow turns nonlinear (it saturates near 0.1 m/s).
+    double n = 0.0, st = 0.0, sy = 0.0, stt = 0.0, sty = 0.0;
+    const int rc = validation::run(solver, 1.0, 0.1, log, [&](double t, bool) {
+        double speed = 0.0;
+        for (const auto& v : solver.particles().velocity) {
+            speed = std::max(speed, v.norm());
+        }
+        if (speed > 1e-4 && speed < 3e-3) {
+            const double y = std::log(speed);
+            n += 1.0, st += t, sy += y, stt += t * t, sty += t * y;
+        }
+        g.finalSpeed = speed;
+    });
+    EXPECT_EQ(rc, 0) << log.str();
+    if (n > 10.0) {
+        g.measured = (n * sty - st * sy) / (n * stt - st * st);
+    }
+    return g;
+}
+
+struct Rest {
+    double maxSpeed;    ///< the largest fluid speed over 0.5 s <= t <= 1 s [m/s]
+    double bottomError; ///< bottom row's mean pressure over the weight it carries, minus 1
+    double speedScale;  ///< sqrt(g H) [m/s]
+};
+
+/// The tank of issue 20 item 4: 2D 0.4 x 0.4 m of water at dx 1 cm; 3D 0.4 x 0.2 m, 0.3 m deep,
+/// 16 particles over the depth. Only the solver and the particles are given.
+template <int Dim>
+Rest tankAtRest(const std::string& solverName) {
+    const double H = Dim == 2 ? 0.4 : 0.3, dx = Dim == 2 ? 0.01 : 0.01875, g = 9.81;
+    const std::string box =
+        Dim == 2 ? "{min: [0, 0], max: [0.4, 0.4]}" : "{min: [0, 0, 0], max: [0.4, 0.2, 0.3]}";
+    const std::string walls = Dim == 2 ? "{min: [0, 0], max: [0.4, 0.5], layers: 4, open: [ymax]}"
+                                       : "{min: [0, 0, 0], max: [0.4, 0.2, 0.4], layers: 4, "
+                                         "open: [zmax]}";
+    const std::string gravity = Dim == 2 ? "[0, -9.81]" : "[0, 0, -9.81]";
+    validation::ValidationCase c(
+        "tankAtRest_" + solverName + std::to_string(Dim),
+        {{"system/sphDict", "solver: " + solverName + "\ndimensions: " + std::to_string(Dim) +
+                                "\ntime: {endTime: 1.0, writeInterval: 0.1}\n"},
+         {"system/particleDict",
+          "dimensions: " + std::to_string(Dim) + "\nparticleSpacing: " + validation::exact(dx) +
+              "\nregions:\n  - name: water\n    kind: fluid\n    box: " + box +
+              "\n    hydrostatic: true\n  - name: tank\n"
+              "    kind: wall\n    boxWalls: " +
+              walls + "\n"},
+         {"constant/fluidProperties", "density: 1000\nkinematicViscosity: 1.0e-6\n"
+                                      "soundSpeed: auto\ngravity: " +
+                                          gravity + "\n"}});
+    c.generate<Dim>();
+    std::stringstream log;
+    std::unique_ptr<solvers::StepSolver> solver;
+    const particles::ParticleSet<Dim>* set = nullptr;
+    if (solverName == "wcsph") {
+        auto s = std::make_unique<wcsph::WcsphSolver<Dim, kernels::WendlandC2<Dim>>>(
+            c.load<Dim>("wcsph"), log);
+        set = &s->particles();
+        solver = std::move(s);
+    } else {
+        auto s = std::make_unique<iisph::IisphSolver<Dim, kernels::WendlandC2<Dim>>>(
+            c.load<Dim>("iisph"), log);
+        set = &s->particles();
+        solver = std::move(s);
+    }
+    double maxSpeed = 0.0, pressureSum = 0.0, weightSum = 0.0;
+    const int rc = validation::run(*solver, 1.0, 0.1, log, [&](double t, bool) {
+        if (t < 0.5 - 1e-9) {
+            return;
+        }
+        double low = 1e9;
+        for (std::size_t i = 0; i < set->size(); ++i) {
+            if (set->kindOf(i) == particles::Kind::fluid) {
+                low = std::min(low, set->position[i][Dim - 1]);
+                maxSpeed = std::max(maxSpeed, set->velocity[i].norm());
+            }
+        }
+        double rowPressure = 0.0, rowMass = 0.0, mass = 0.0, rowCount = 0.0;
+        for (std::size_t i = 0; i < set->size(); ++i) {
+            if (set->kindOf(i) != particles::Kind::fluid) {
+                continue;
+            }
+            mass += set->mass[i];
+            if (set->position[i][Dim - 1] < low + 0.5 * dx) {
+                rowPressure += set->pressure[i];
+                rowMass += set->mass[i];
+                rowCount += 1.0;
+            }
+        }
+        pressureSum += rowPressure / rowCount;
+        weightSum += g * (mass - 0.5 * rowMass) / (rowCount * std::pow(dx, Dim - 1));
+    });
+    EXPECT_EQ(rc, 0) << log.str();
+    return {maxSpeed, pressureSum / weightSum - 1.0, std::sqrt(g * H)};
+}
+
+} // namespace
+
+TEST(LatticeStability, SolverGrowsAtThePredictedRate) {
+    for (const double ratio : {1.3, 1.5}) {
+        const auto g = latticeGrowth(ratio);
+        std::printf("h/dx %.2f: predicted %.1f /s, measured %.1f /s\n", ratio, g.predicted,
+                    g.measured);
+        validation::recordFigure("latticeStability",
+                                 "h/dx=" + validation::exact(ratio) + ".predicted", g.predicted);
+        validation::recordFigure("latticeStability",
+                                 "h/dx=" + validation::exact(ratio) + ".measured", g.measured);
+        EXPECT_GT(g.predicted, 10.0) << ratio;
+        EXPECT_NEAR(g.measured, g.predicted, 0.15 * g.predicted) << ratio;
+    }
+    const auto stable = latticeGrowth(1.39);
+    std::printf("h/dx 1.39: predicted %.1f /s, largest speed after 1 s %.2g m/s\n",
+                stable.predicted, stable.finalSpeed);
+    validation::recordFigure("latticeStability", "h/dx=1.39.finalSpeed", stable.finalSpeed);
+    EXPECT_EQ(stable.predicted, 0.0);
+    EXPECT_LT(stable.finalSpeed, 1e-5); // the 1e-6 m/s noise, not grown
+}
+
+TEST(TankAtRest, WcsphWithTheDefaults) {
+    for (const int dim : {2, 3}) {
+        const auto r = dim == 2 ? tankAtRest<2>("wcsph") : tankAtRest<3>("wcsph");
+        std::printf("WCSPH %dD: max speed %.4f m/s (%.2f %% of sqrt(gH)), bottom pressure "
+                    "%+.3f %% of the weight\n",
+                    dim, r.maxSpeed, 100 * r.maxSpeed / r.speedScale, 100 * r.bottomError);
+        const std::string key = "wcsph." + std::to_string(dim) + "D.";
+        validation::recordFigure("tankAtRest", key + "speedPercent",
+                                 100 * r.maxSpeed / r.speedScale);
+        validation::recordFigure("tankAtRest", key + "bottomErrorPercent", 100 * r.bottomError);
+        EXPECT_LT(r.maxSpeed, 0.01 * r.speedScale) << dim;
+        EXPECT_LT(std::abs(r.bottomError), 0.005) << dim;
+    }
+}
