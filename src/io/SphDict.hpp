@@ -35,8 +35,8 @@ struct SphDict {
 
     struct Kernel {
         std::string type = "wendlandC2";
-        double smoothingLengthRatio = 1.39; ///< h / dx (doc/theory.md §5.4)
-        bool latticeCorrection = true;      ///< the pressure gradient's lattice scale (§5.3)
+        double smoothingLengthRatio = 1.39; ///< h / dx (doc/theory.md §5.5)
+        bool latticeCorrection = true;      ///< the pressure gradient's lattice scale (§5.4)
     } kernel;
 
     struct EquationOfState {

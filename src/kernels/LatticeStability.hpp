@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
 // latticeInstability: the linear stability of WCSPH particles at rest on the square (2D) or
-// cubic (3D) lattice of spacing dx under a uniform absolute pressure P (doc/theory.md §5.4).
+// cubic (3D) lattice of spacing dx under a uniform absolute pressure P (doc/theory.md §5.5).
 //
 // Displace every particle by a small u e^(i k.x). The symmetric pressure gradient (Eq. 3-13)
 // and the continuity equation (Eq. 3-10) with the Tait equation of state (dP/drho = c0^2) give

@@ -31,7 +31,7 @@ double latticeSum(double supportRadius, double dx, Term&& term) {
 ///
 /// the factor by which the SPH gradient sum_b V_b (f_b - f_a) grad_a W_ab of a linear field f
 /// falls short on the lattice (1 in the continuum; 0.974 for Wendland C2 at h/dx 1.3 in 2D,
-/// doc/theory.md §5.3). Kernel::F(r) = (dW/dr) / r.
+/// doc/theory.md §5.4). Kernel::F(r) = (dW/dr) / r.
 template <int Dim, class Kernel>
 double latticeGradientMoment(const Kernel& W, double dx) {
     return std::pow(dx, Dim) * latticeSum<Dim>(W.supportRadius(), dx, [&](int i, int n) {

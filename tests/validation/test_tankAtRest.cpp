@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// Water at rest with every default of system/sphDict (issue 20, item 4; doc/theory.md §5.3,
-// §5.4; doc/validation.md, "A tank at rest"):
+// Water at rest with every default of system/sphDict (issue 20, item 4; doc/theory.md §5.4,
+// §5.5; doc/validation.md, "A tank at rest"):
 //
 // - LatticeStability: WCSPH particles on a periodic lattice under a uniform pressure of 4 kPa
 //   (no gravity, no walls) seeded with a velocity noise of 1e-6 m/s. Where the linear analysis

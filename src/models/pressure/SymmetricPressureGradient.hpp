@@ -7,7 +7,7 @@
 //
 // P absolute pressure [Pa] (gauge pressure plus backgroundPressure), rho density [kg/m^3],
 // R_ab f_ab^n Monaghan's tensile term (MonaghanTensileCorrection, zero by default), and s the
-// lattice scale (doc/theory.md §5.3): with kernel.latticeCorrection (the default) s = 1 / M,
+// lattice scale (doc/theory.md §5.4): with kernel.latticeCorrection (the default) s = 1 / M,
 // M = kernels::latticeGradientMoment, so that the gradient of a linear pressure field is exact
 // on the particles' initial lattice and a hydrostatic column carries its weight; s = 1 without.
 // s is one number for every pair, so the pair terms stay antisymmetric.

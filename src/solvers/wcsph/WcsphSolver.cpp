@@ -158,7 +158,7 @@ void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& d
 
 template <int Dim, class Kernel>
 std::string WcsphSolver<Dim, Kernel>::latticeStability() const {
-    // doc/theory.md §5.4 at the largest pressure of the case at rest: the background pressure
+    // doc/theory.md §5.5 at the largest pressure of the case at rest: the background pressure
     // plus the hydrostatic pressure rho0 |g| H under the fluid's height H along gravity.
     double low = std::numeric_limits<double>::max();
     double high = std::numeric_limits<double>::lowest();
@@ -175,7 +175,7 @@ std::string WcsphSolver<Dim, Kernel>::latticeStability() const {
     const auto mode = kernels::latticeInstability<Dim>(
         W_, dx_, P, eos_.restDensity(), eos_.soundSpeed(), pressureGradient_.latticeScale);
     std::string text =
-        "lattice stability (doc/theory.md §5.4) at P = " + core::formatNumber(P) + " Pa: ";
+        "lattice stability (doc/theory.md §5.5) at P = " + core::formatNumber(P) + " Pa: ";
     if (mode.growthRate <= 0.0) {
         return text + "stable";
     }

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// The lattice constants of doc/theory.md §5.3 and §5.4: the gradient moment M (kernels/
+// The lattice constants of doc/theory.md §5.4 and §5.5: the gradient moment M (kernels/
 // LatticeSum.hpp) and the linear stability of the lattice under pressure (kernels/
 // LatticeStability.hpp). Properties, for every kernel of the catalogue in 2D and 3D; the growth
 // rates themselves are checked against the solver in the validation test LatticeStability.
