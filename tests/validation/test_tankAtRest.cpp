@@ -12,14 +12,22 @@
 //   the largest speed over 0.5 s <= t <= 1 s stays below 1 % of sqrt(g H), and the bottom
 //   row's pressure averaged over the same time is within 0.5 % of the weight it carries
 //   (g times the fluid mass above its centre, over the tank's floor area).
+// - IisphVolume (issue 20, item 5): the mean density of the IISPH particles whose kernel support
+//   is full stays within 0.2 % of rho0 through the dam break of tutorials/iisph/damBreak2D and
+//   in the 2D tank at rest with the defaults. Full support: the smallest eigenvalue of
+//   B_a = sum_b V_b (x_b - x_a) (x) grad_a W_ab is at least 0.9 (about 1/2 at a plane free
+//   surface, 0.88 one row below it at h/dx 1.39), so the rows a free surface cuts, whose summed
+//   density is short of rho0 without the water being expanded, are left out.
 
 #include "ValidationCase.hpp"
 #include "ValidationResults.hpp"
 #include "kernels/LatticeStability.hpp"
 #include "kernels/WendlandC2.hpp"
+#include "particles/NeighbourSearch.hpp"
 #include "solvers/iisph/IisphSolver.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
 
+#include <Eigen/Dense>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -168,6 +176,33 @@ Rest tankAtRest(const std::string& solverName) {
     return {maxSpeed, pressureSum / weightSum - 1.0, std::sqrt(g * H)};
 }
 
+/// The mean density of the fluid particles with full support (see above), and how many.
+template <int Dim, class Kernel>
+std::pair<double, std::size_t> interiorDensity(const particles::ParticleSet<Dim>& set,
+                                               const Kernel& W) {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    using Mat = Eigen::Matrix<double, Dim, Dim>;
+    particles::NeighbourSearch<Dim> search(W.supportRadius());
+    search.findNeighbours(set.position);
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t a = 0; a < set.size(); ++a) {
+        if (set.kindOf(a) != particles::Kind::fluid) {
+            continue;
+        }
+        Mat B = Mat::Zero();
+        for (const auto b : search.neighbours(a)) {
+            const Vec r = set.position[a] - set.position[b];
+            B -= (set.mass[b] / set.density[b] * W.F(r.norm())) * r * r.transpose();
+        }
+        if (Eigen::SelfAdjointEigenSolver<Mat>(B, Eigen::EigenvaluesOnly).eigenvalues()(0) >= 0.9) {
+            sum += set.density[a];
+            ++count;
+        }
+    }
+    return {sum / static_cast<double>(count), count};
+}
+
 } // namespace
 
 TEST(LatticeStability, SolverGrowsAtThePredictedRate) {
@@ -203,4 +238,56 @@ TEST(TankAtRest, WcsphWithTheDefaults) {
         EXPECT_LT(r.maxSpeed, 0.01 * r.speedScale) << dim;
         EXPECT_LT(std::abs(r.bottomError), 0.005) << dim;
     }
+}
+
+TEST(IisphVolume, InteriorKeepsTheRestDensityInTheDamBreakAndTheTank) {
+    const double rho0 = 1000.0;
+    double worstDamBreak = 0.0, worstTank = 0.0;
+    std::size_t fewest = 1 << 30;
+    {
+        validation::ValidationCase c("iisph/damBreak2D", "iisphVolume_damBreak");
+        c.generate<2>();
+        std::stringstream log;
+        iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
+        const auto& W = solver.kernel();
+        const int rc = validation::run(solver, 0.2, 0.01, log, [&](double, bool sample) {
+            if (sample) {
+                const auto [rho, count] = interiorDensity(solver.particles(), W);
+                worstDamBreak = std::max(worstDamBreak, std::abs(rho / rho0 - 1.0));
+                fewest = std::min(fewest, count);
+            }
+        });
+        EXPECT_EQ(rc, 0) << log.str();
+    }
+    {
+        validation::ValidationCase c(
+            "iisphVolume_tank",
+            {{"system/sphDict", "solver: iisph\ndimensions: 2\ntime: {endTime: 1.0, "
+                                "writeInterval: 0.1}\n"},
+             {"system/particleDict",
+              "dimensions: 2\nparticleSpacing: 0.01\nregions:\n  - name: water\n    kind: "
+              "fluid\n    box: {min: [0, 0], max: [0.4, 0.4]}\n  - name: tank\n    kind: wall\n"
+              "    boxWalls: {min: [0, 0], max: [0.4, 0.5], layers: 4, open: [ymax]}\n"},
+             {"constant/fluidProperties", "density: 1000\nkinematicViscosity: 1.0e-6\n"
+                                          "soundSpeed: auto\ngravity: [0, -9.81]\n"}});
+        c.generate<2>();
+        std::stringstream log;
+        iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
+        const auto& W = solver.kernel();
+        const int rc = validation::run(solver, 1.0, 0.05, log, [&](double, bool sample) {
+            if (sample) {
+                worstTank = std::max(
+                    worstTank, std::abs(interiorDensity(solver.particles(), W).first / rho0 - 1.0));
+            }
+        });
+        EXPECT_EQ(rc, 0) << log.str();
+    }
+    std::printf("IISPH interior density: dam break within %.3f %% of rho0 (at least %zu of 3200 "
+                "particles interior), tank within %.3f %%\n",
+                100 * worstDamBreak, fewest, 100 * worstTank);
+    validation::recordFigure("iisphVolume", "damBreakPercent", 100 * worstDamBreak);
+    validation::recordFigure("iisphVolume", "tankPercent", 100 * worstTank);
+    EXPECT_GT(fewest, 2000u); // most of the water is interior: the measure covers the bulk
+    EXPECT_LT(worstDamBreak, 0.002);
+    EXPECT_LT(worstTank, 0.002);
 }
