@@ -32,6 +32,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -106,47 +107,41 @@ struct Rest {
     double speedScale;  ///< sqrt(g H) [m/s]
 };
 
-/// The tank of issue 20 item 4: 2D 0.4 x 0.4 m of water at dx 1 cm; 3D 0.4 x 0.2 m, 0.3 m deep,
-/// 16 particles over the depth. Only the solver and the particles are given.
+/// The files of the tank of issue 20 item 4: 2D 0.4 x 0.4 m of water at dx 1 cm; 3D 0.4 x 0.2 m,
+/// 0.3 m deep, 16 particles over the depth. Only the solver and the particles are given.
 template <int Dim>
-Rest tankAtRest(const std::string& solverName) {
-    const double H = Dim == 2 ? 0.4 : 0.3, dx = Dim == 2 ? 0.01 : 0.01875, g = 9.81;
+std::map<std::string, std::string> tankFiles(const std::string& solverName, bool hydrostatic) {
+    const double dx = Dim == 2 ? 0.01 : 0.01875;
     const std::string box =
         Dim == 2 ? "{min: [0, 0], max: [0.4, 0.4]}" : "{min: [0, 0, 0], max: [0.4, 0.2, 0.3]}";
     const std::string walls = Dim == 2 ? "{min: [0, 0], max: [0.4, 0.5], layers: 4, open: [ymax]}"
                                        : "{min: [0, 0, 0], max: [0.4, 0.2, 0.4], layers: 4, "
                                          "open: [zmax]}";
     const std::string gravity = Dim == 2 ? "[0, -9.81]" : "[0, 0, -9.81]";
-    validation::ValidationCase c(
-        "tankAtRest_" + solverName + std::to_string(Dim),
-        {{"system/sphDict", "solver: " + solverName + "\ndimensions: " + std::to_string(Dim) +
-                                "\ntime: {endTime: 1.0, writeInterval: 0.1}\n"},
-         {"system/particleDict",
-          "dimensions: " + std::to_string(Dim) + "\nparticleSpacing: " + validation::exact(dx) +
-              "\nregions:\n  - name: water\n    kind: fluid\n    box: " + box +
-              "\n    hydrostatic: true\n  - name: tank\n"
-              "    kind: wall\n    boxWalls: " +
-              walls + "\n"},
-         {"constant/fluidProperties", "density: 1000\nkinematicViscosity: 1.0e-6\n"
-                                      "soundSpeed: auto\ngravity: " +
-                                          gravity + "\n"}});
+    return {{"system/sphDict", "solver: " + solverName + "\ndimensions: " + std::to_string(Dim) +
+                                   "\ntime: {endTime: 1.0, writeInterval: 0.1}\n"},
+            {"system/particleDict",
+             "dimensions: " + std::to_string(Dim) + "\nparticleSpacing: " + validation::exact(dx) +
+                 "\nregions:\n  - name: water\n    kind: fluid\n    box: " + box +
+                 (hydrostatic ? "\n    hydrostatic: true" : "") +
+                 "\n  - name: tank\n    kind: wall\n    boxWalls: " + walls + "\n"},
+            {"constant/fluidProperties", "density: 1000\nkinematicViscosity: 1.0e-6\n"
+                                         "soundSpeed: auto\ngravity: " +
+                                             gravity + "\n"}};
+}
+
+/// The tank at rest with WCSPH, started from the hydrostatic state.
+template <int Dim>
+Rest wcsphTankAtRest() {
+    const double H = Dim == 2 ? 0.4 : 0.3, dx = Dim == 2 ? 0.01 : 0.01875, g = 9.81;
+    validation::ValidationCase c("tankAtRest_wcsph" + std::to_string(Dim),
+                                 tankFiles<Dim>("wcsph", true));
     c.generate<Dim>();
     std::stringstream log;
-    std::unique_ptr<solvers::StepSolver> solver;
-    const particles::ParticleSet<Dim>* set = nullptr;
-    if (solverName == "wcsph") {
-        auto s = std::make_unique<wcsph::WcsphSolver<Dim, kernels::WendlandC2<Dim>>>(
-            c.load<Dim>("wcsph"), log);
-        set = &s->particles();
-        solver = std::move(s);
-    } else {
-        auto s = std::make_unique<iisph::IisphSolver<Dim, kernels::WendlandC2<Dim>>>(
-            c.load<Dim>("iisph"), log);
-        set = &s->particles();
-        solver = std::move(s);
-    }
+    wcsph::WcsphSolver<Dim, kernels::WendlandC2<Dim>> solver(c.load<Dim>("wcsph"), log);
+    const auto* set = &solver.particles();
     double maxSpeed = 0.0, pressureSum = 0.0, weightSum = 0.0;
-    const int rc = validation::run(*solver, 1.0, 0.1, log, [&](double t, bool) {
+    const int rc = validation::run(solver, 1.0, 0.1, log, [&](double t, bool) {
         if (t < 0.5 - 1e-9) {
             return;
         }
@@ -227,7 +222,7 @@ TEST(LatticeStability, SolverGrowsAtThePredictedRate) {
 
 TEST(TankAtRest, WcsphWithTheDefaults) {
     for (const int dim : {2, 3}) {
-        const auto r = dim == 2 ? tankAtRest<2>("wcsph") : tankAtRest<3>("wcsph");
+        const auto r = dim == 2 ? wcsphTankAtRest<2>() : wcsphTankAtRest<3>();
         std::printf("WCSPH %dD: max speed %.4f m/s (%.2f %% of sqrt(gH)), bottom pressure "
                     "%+.3f %% of the weight\n",
                     dim, r.maxSpeed, 100 * r.maxSpeed / r.speedScale, 100 * r.bottomError);
@@ -241,53 +236,35 @@ TEST(TankAtRest, WcsphWithTheDefaults) {
 }
 
 TEST(IisphVolume, InteriorKeepsTheRestDensityInTheDamBreakAndTheTank) {
-    const double rho0 = 1000.0;
-    double worstDamBreak = 0.0, worstTank = 0.0;
     std::size_t fewest = 1 << 30;
-    {
-        validation::ValidationCase c("iisph/damBreak2D", "iisphVolume_damBreak");
+    // The largest |rho / rho0 - 1| of the interior over the samples of an IISPH run of c.
+    const auto worstDeviation = [&](validation::ValidationCase& c, double endTime,
+                                    double interval) {
         c.generate<2>();
         std::stringstream log;
         iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
-        const auto& W = solver.kernel();
-        const int rc = validation::run(solver, 0.2, 0.01, log, [&](double, bool sample) {
+        double worst = 0.0;
+        const int rc = validation::run(solver, endTime, interval, log, [&](double, bool sample) {
             if (sample) {
-                const auto [rho, count] = interiorDensity(solver.particles(), W);
-                worstDamBreak = std::max(worstDamBreak, std::abs(rho / rho0 - 1.0));
+                const auto [rho, count] = interiorDensity(solver.particles(), solver.kernel());
+                worst = std::max(worst, std::abs(rho / 1000.0 - 1.0));
                 fewest = std::min(fewest, count);
             }
         });
         EXPECT_EQ(rc, 0) << log.str();
-    }
-    {
-        validation::ValidationCase c(
-            "iisphVolume_tank",
-            {{"system/sphDict", "solver: iisph\ndimensions: 2\ntime: {endTime: 1.0, "
-                                "writeInterval: 0.1}\n"},
-             {"system/particleDict",
-              "dimensions: 2\nparticleSpacing: 0.01\nregions:\n  - name: water\n    kind: "
-              "fluid\n    box: {min: [0, 0], max: [0.4, 0.4]}\n  - name: tank\n    kind: wall\n"
-              "    boxWalls: {min: [0, 0], max: [0.4, 0.5], layers: 4, open: [ymax]}\n"},
-             {"constant/fluidProperties", "density: 1000\nkinematicViscosity: 1.0e-6\n"
-                                          "soundSpeed: auto\ngravity: [0, -9.81]\n"}});
-        c.generate<2>();
-        std::stringstream log;
-        iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
-        const auto& W = solver.kernel();
-        const int rc = validation::run(solver, 1.0, 0.05, log, [&](double, bool sample) {
-            if (sample) {
-                worstTank = std::max(
-                    worstTank, std::abs(interiorDensity(solver.particles(), W).first / rho0 - 1.0));
-            }
-        });
-        EXPECT_EQ(rc, 0) << log.str();
-    }
+        return worst;
+    };
+    validation::ValidationCase damBreak("iisph/damBreak2D", "iisphVolume_damBreak");
+    const double worstDamBreak = worstDeviation(damBreak, 0.2, 0.01);
+    const std::size_t fewestDamBreak = fewest;
+    validation::ValidationCase tank("iisphVolume_tank", tankFiles<2>("iisph", false));
+    const double worstTank = worstDeviation(tank, 1.0, 0.05);
     std::printf("IISPH interior density: dam break within %.3f %% of rho0 (at least %zu of 3200 "
                 "particles interior), tank within %.3f %%\n",
-                100 * worstDamBreak, fewest, 100 * worstTank);
+                100 * worstDamBreak, fewestDamBreak, 100 * worstTank);
     validation::recordFigure("iisphVolume", "damBreakPercent", 100 * worstDamBreak);
     validation::recordFigure("iisphVolume", "tankPercent", 100 * worstTank);
-    EXPECT_GT(fewest, 2000u); // most of the water is interior: the measure covers the bulk
+    EXPECT_GT(fewestDamBreak, 2000u); // most of the water is interior: the measure covers the bulk
     EXPECT_LT(worstDamBreak, 0.002);
     EXPECT_LT(worstTank, 0.002);
 }

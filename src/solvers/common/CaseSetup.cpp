@@ -6,6 +6,7 @@
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
 #include "kernels/Kernels.hpp"
+#include "solvers/common/Diagnostics.hpp"
 
 #include <limits>
 
@@ -102,27 +103,20 @@ void checkDomain(const CaseData<Dim>& c) {
 template <int Dim>
 void settleSoundSpeed(CaseData<Dim>& c) {
     const auto& set = c.start.particles;
-    const double g = c.fluid.gravity.norm();
-    double low = std::numeric_limits<double>::max();
-    double high = std::numeric_limits<double>::lowest();
     double maxSpeed = 0.0;
     std::size_t fluidCount = 0;
     for (std::size_t i = 0; i < set.size(); ++i) {
-        if (set.kindOf(i) != particles::Kind::fluid) {
-            continue;
+        if (set.kindOf(i) == particles::Kind::fluid) {
+            ++fluidCount;
+            maxSpeed = std::max(maxSpeed, set.velocity[i].norm());
         }
-        ++fluidCount;
-        const double height =
-            g > 0.0 ? -c.fluid.gravity.template head<Dim>().dot(set.position[i]) / g : 0.0;
-        low = std::min(low, height);
-        high = std::max(high, height);
-        maxSpeed = std::max(maxSpeed, set.velocity[i].norm());
     }
     if (fluidCount == 0) {
         throw core::InputError(c.startFile.string(), 0, "", "the particles hold no fluid (kind 0)");
     }
     const auto estimate = [&] {
-        return io::autoSoundSpeed(c.fluid, high - low + c.particleSpacing, maxSpeed);
+        const Eigen::Matrix<double, Dim, 1> g = c.fluid.gravity.template head<Dim>();
+        return io::autoSoundSpeed(c.fluid, fluidHeight(set, g, c.particleSpacing), maxSpeed);
     };
     if (const auto it = c.start.extras.fieldValues.find("soundSpeed");
         it != c.start.extras.fieldValues.end() && c.restarted) {
@@ -131,7 +125,8 @@ void settleSoundSpeed(CaseData<Dim>& c) {
     } else if (c.fluid.soundSpeed) {
         c.soundSpeed = *c.fluid.soundSpeed;
         c.soundSpeedReason = "from " + c.fluid.file;
-        const bool canEstimate = g > 0.0 || maxSpeed > 0.0 || c.fluid.referenceVelocity;
+        const bool canEstimate =
+            c.fluid.gravity.norm() > 0.0 || maxSpeed > 0.0 || c.fluid.referenceVelocity;
         if (canEstimate && c.soundSpeed < estimate().value) {
             const auto e = estimate();
             core::warning(c.fluid.file + ":" + std::to_string(c.fluid.soundSpeedLine) +

@@ -51,6 +51,26 @@ StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0,
     return r;
 }
 
+/// The fluid's height along gravity: the extent of the fluid particles' positions along -g plus
+/// one spacing dx (each particle stands for a cell of it) [m]: dx without gravity, 0 without
+/// fluid. The H
+/// of soundSpeed auto and of the hydrostatic pressure rho0 |g| H.
+template <int Dim>
+double fluidHeight(const particles::ParticleSet<Dim>& set,
+                   const Eigen::Matrix<double, Dim, 1>& gravity, double dx) {
+    const double g = gravity.norm();
+    double low = std::numeric_limits<double>::max();
+    double high = std::numeric_limits<double>::lowest();
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        if (set.kindOf(i) == particles::Kind::fluid) {
+            const double height = g > 0.0 ? -gravity.dot(set.position[i]) / g : 0.0;
+            low = std::min(low, height);
+            high = std::max(high, height);
+        }
+    }
+    return high >= low ? high - low + dx : 0.0;
+}
+
 /// The number of fluid particles.
 template <int Dim>
 std::size_t fluidCount(const particles::ParticleSet<Dim>& set) {

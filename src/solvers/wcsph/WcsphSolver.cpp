@@ -160,18 +160,8 @@ template <int Dim, class Kernel>
 std::string WcsphSolver<Dim, Kernel>::latticeStability() const {
     // doc/theory.md §5.5 at the largest pressure of the case at rest: the background pressure
     // plus the hydrostatic pressure rho0 |g| H under the fluid's height H along gravity.
-    double low = std::numeric_limits<double>::max();
-    double high = std::numeric_limits<double>::lowest();
-    const double g = gravity_.norm();
-    for (std::size_t i = 0; i < set_.size(); ++i) {
-        if (set_.kindOf(i) == particles::Kind::fluid && g > 0.0) {
-            const double depth = set_.position[i].dot(gravity_) / g;
-            low = std::min(low, depth);
-            high = std::max(high, depth);
-        }
-    }
-    const double H = high >= low ? high - low + dx_ : 0.0;
-    const double P = eos_.backgroundPressure() + eos_.restDensity() * g * H;
+    const double P = eos_.backgroundPressure() + eos_.restDensity() * gravity_.norm() *
+                                                     solvers::fluidHeight(set_, gravity_, dx_);
     const auto mode = kernels::latticeInstability<Dim>(
         W_, dx_, P, eos_.restDensity(), eos_.soundSpeed(), pressureGradient_.latticeScale);
     std::string text =

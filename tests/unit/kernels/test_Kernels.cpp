@@ -2,6 +2,7 @@
 // Properties every kernel must have, in 2D and 3D (formulation §4): normalisation, positivity,
 // compact support, gradient = derivative, zero gradient sum and partition of unity on a lattice.
 
+#include "KernelTags.hpp"
 #include "kernels/Kernels.hpp"
 
 #include <Eigen/Core>
@@ -15,28 +16,11 @@ using namespace sluice::kernels;
 
 namespace {
 
-template <class K>
-struct KernelCase {
-    using Kernel = K;
-};
-
 template <class T>
 class KernelProperties : public ::testing::Test {};
 
-template <class K, int D>
-struct Tag {
-    using Kernel = K;
-    static constexpr int dim = D;
-};
-
 /// Every kernel of the catalogue, in 2D and 3D: a kernel added to it is tested here unchanged.
-template <class Catalogue2, class Catalogue3>
-struct TagsOf;
-template <class... K2, class... K3>
-struct TagsOf<sluice::core::Catalogue<K2...>, sluice::core::Catalogue<K3...>> {
-    using type = ::testing::Types<Tag<K2, 2>..., Tag<K3, 3>...>;
-};
-using AllKernels = TagsOf<KernelCatalogue<2>, KernelCatalogue<3>>::type;
+using sluice::kernels::testing::AllKernels;
 TYPED_TEST_SUITE(KernelProperties, AllKernels);
 
 /// The integral of W over space, by composite 8-point Gauss-Legendre on intervals that never

@@ -4,6 +4,7 @@
 // LatticeStability.hpp). Properties, for every kernel of the catalogue in 2D and 3D; the growth
 // rates themselves are checked against the solver in the validation test LatticeStability.
 
+#include "KernelTags.hpp"
 #include "kernels/Kernels.hpp"
 #include "kernels/LatticeStability.hpp"
 #include "kernels/LatticeSum.hpp"
@@ -16,22 +17,9 @@ using namespace sluice::kernels;
 
 namespace {
 
-template <class K, int D>
-struct Tag {
-    using Kernel = K;
-    static constexpr int dim = D;
-};
-template <class Catalogue2, class Catalogue3>
-struct TagsOf;
-template <class... K2, class... K3>
-struct TagsOf<sluice::core::Catalogue<K2...>, sluice::core::Catalogue<K3...>> {
-    using type = ::testing::Types<Tag<K2, 2>..., Tag<K3, 3>...>;
-};
-using AllKernels = TagsOf<KernelCatalogue<2>, KernelCatalogue<3>>::type;
-
 template <class T>
 class LatticeConstants : public ::testing::Test {};
-TYPED_TEST_SUITE(LatticeConstants, AllKernels);
+TYPED_TEST_SUITE(LatticeConstants, sluice::kernels::testing::AllKernels);
 
 constexpr double dx = 0.01;
 
