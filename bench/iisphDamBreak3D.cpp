@@ -4,7 +4,8 @@
 //
 //   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose]   (defaults: 30 20 both)
 //
-// Mean density error 0.1 % (relaxation 0.5, 2 to 100 iterations), velocity-CFL time step
+// Mean density error 0.1 % (relaxation auto: at most 0.5, within the lattice's bound; 2 to 100
+// iterations), velocity-CFL time step
 // 0.3 h / max|v| capped at 5 ms, Morris viscosity (nu = 1e-6), Adami-extrapolated walls.
 // "like-for-like": cubic spline with h = dx (support 2 dx, as the peers' figures); "default":
 // Wendland C2 at h = 1.3 dx. Threads: OMP_NUM_THREADS. No output while stepping. Prints the

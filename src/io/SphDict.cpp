@@ -129,7 +129,24 @@ SphDict readSphDict(const std::filesystem::path& file) {
     ps.warnUnknownKeys({"relaxation", "maxDensityError", "minIterations", "maxIterations",
                         "freeSurface", "relativeTolerance", "warmStart"});
     auto& p = s.pressureSolver;
-    p.relaxation = ps.getOr<double>("relaxation", p.relaxation, core::inHalfOpenRange(0.0, 1.0));
+    // A number, or auto (the default: the solver chooses, doc/case-format.md).
+    const auto numberOrAuto = [&](const std::string& key, core::Constraint<double> constraint) {
+        if (!ps.has(key)) {
+            return std::optional<double>();
+        }
+        std::string word;
+        try {
+            word = ps.get<std::string>(key);
+        } catch (const core::InputError&) {
+            // Not a scalar: get<double> below says what was expected.
+        }
+        if (word == "auto") {
+            return std::optional<double>();
+        }
+        constraint.expected += " or auto";
+        return std::optional<double>(ps.get<double>(key, constraint));
+    };
+    p.relaxation = numberOrAuto("relaxation", core::inHalfOpenRange(0.0, 1.0));
     p.maxDensityError =
         ps.getOr<double>("maxDensityError", p.maxDensityError, core::positive<double>());
     p.minIterations = ps.getOr<int>("minIterations", p.minIterations, core::nonNegative<int>());

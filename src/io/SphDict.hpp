@@ -62,7 +62,8 @@ struct SphDict {
     } viscosity;
 
     struct PressureSolver {
-        double relaxation = 0.5;
+        /// omega of the Jacobi sweep; empty: auto, min(0.5, 1.5 / mu_max) of the lattice
+        std::optional<double> relaxation;
         double maxDensityError = 0.001;
         int minIterations = 2;
         int maxIterations = 100;

@@ -8,12 +8,17 @@
 //   break (DamBreak.hpp: 5 % each); the mean time step is at least 10 times WCSPH's on the same
 //   particles with soundSpeed: auto (tutorials/wcsph/damBreak2D, run here too); in every step
 //   the mean compression is at most 0.1 % and the largest at most 1 %.
-// - the divergence guard of pressureSolve.hpp: the tank at h/dx = 2, where relaxation 0.5
-//   diverged in the second step, runs 0.3 s with the relaxation halved, compression at most 0.1 %.
+// - the relaxation (pressureSolve.hpp): on the tank at h/dx = 2, where relaxation 0.5 diverged
+//   in the second step, the lattice bound 2 / mu_max of kernels::latticeJacobiSpectralRadius
+//   separates the sweeps that diverge (1.15 x the bound: the divergence guard halves it) from
+//   those that do not (0.95 x); relaxation auto (0.85 x) runs 0.3 s with compression at most
+//   0.1 % and stays at rest.
 
 #include "DamBreak.hpp"
 #include "ValidationCase.hpp"
+#include "kernels/LatticeStability.hpp"
 #include "kernels/WendlandC2.hpp"
+#include "models/pressure/SymmetricPressureGradient.hpp"
 #include "solvers/iisph/IisphSolver.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
 
@@ -135,25 +140,57 @@ TEST(IisphDamBreak, FollowsMartinMoyceWithTenTimesTheWcsphStep) {
     EXPECT_LE(stats.worstMaxCompression, 0.01);
 }
 
-TEST(IisphPressureSolve, DivergenceGuardHalvesTheRelaxationAndTheTankStaysAtRest) {
-    validation::ValidationCase c("iisph/hydrostaticTank2D", "iisph_guard");
-    c.set("system/sphDict", "kernel.smoothingLengthRatio", "2.0");
-    c.generate<2>();
-    std::stringstream log;
-    iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
-    StepStatistics stats;
-    const int rc = validation::run(solver, 0.3, 0.05, log, [&](double, bool) {
-        stats.add(solver.report(), solver.lastSolve().iterations);
-    });
-    ASSERT_EQ(rc, 0) << log.str();
-    std::printf("iisph guard, h/dx = 2: relaxation ended at %.3g, worst mean compression of a step "
-                "%.3f %%, worst particle %.2f %%, %.1f iterations per step, final max speed %.3g "
-                "m/s\n",
-                solver.lastSolve().relaxation, 100.0 * stats.worstMeanCompression,
-                100.0 * stats.worstMaxCompression, double(stats.iterations) / double(stats.steps),
-                solver.report().maxSpeed);
-    EXPECT_NE(log.str().find("the pressure solve diverged with relaxation 0.5"), std::string::npos);
-    EXPECT_LT(solver.lastSolve().relaxation, 0.5);
-    EXPECT_LE(stats.worstMeanCompression, 0.001);
-    EXPECT_LT(solver.report().maxSpeed, 0.1);
+TEST(IisphPressureSolve, TheLatticeBoundSeparatesConvergingFromDivergingSweeps) {
+    // The tank at h/dx = 2, where the paper's relaxation 0.5 diverged: the lattice bound
+    // 2 / mu_max (kernels::latticeJacobiSpectralRadius) is 0.35 there.
+    const double dx = 0.01, ratio = 2.0;
+    const kernels::WendlandC2<2> W(ratio * dx);
+    const double scale = models::SymmetricPressureGradient::forLattice<2>(W, dx, true).latticeScale;
+    const double bound = 2.0 / kernels::latticeJacobiSpectralRadius<2>(W, dx, scale);
+    struct Run {
+        std::string log;
+        double relaxation;
+        StepStatistics stats;
+        double maxSpeed;
+    };
+    const auto runTank = [&](const std::string& name, const std::string& relaxation,
+                             double endTime) {
+        validation::ValidationCase c("iisph/hydrostaticTank2D", name);
+        c.set("system/sphDict", "kernel.smoothingLengthRatio", validation::exact(ratio));
+        c.set("system/sphDict", "pressureSolver.relaxation", relaxation);
+        c.generate<2>();
+        std::stringstream log;
+        iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
+        Run r{"", 0.0, {}, 0.0};
+        const int rc = validation::run(solver, endTime, 0.05, log, [&](double, bool) {
+            r.stats.add(solver.report(), solver.lastSolve().iterations);
+        });
+        EXPECT_EQ(rc, 0) << log.str();
+        r.log = log.str();
+        r.relaxation = solver.lastSolve().relaxation;
+        r.maxSpeed = solver.report().maxSpeed;
+        return r;
+    };
+    const std::string diverged = "the pressure solve diverged";
+    const auto above = runTank("iisph_above", validation::exact(1.15 * bound), 0.05);
+    const auto below = runTank("iisph_below", validation::exact(0.95 * bound), 0.05);
+    const auto automatic = runTank("iisph_auto", "auto", 0.3);
+    std::printf("iisph h/dx = 2: lattice bound 2 / mu_max = %.3f; from 1.15 x it the guard left "
+                "%.3g; from 0.95 x it %.3g; auto %.3g (0.3 s: worst mean compression of a step "
+                "%.3f %%, %.1f iterations per step, final max speed %.3g m/s)\n",
+                bound, above.relaxation, below.relaxation, automatic.relaxation,
+                100.0 * automatic.stats.worstMeanCompression,
+                double(automatic.stats.iterations) / double(automatic.stats.steps),
+                automatic.maxSpeed);
+    EXPECT_NEAR(bound, 0.353, 0.01); // the Fourier analysis, doc/theory.md §10.3
+    // Above the bound the sweep diverges: the guard halves the relaxation (and warns at set-up).
+    EXPECT_NE(above.log.find(diverged), std::string::npos);
+    EXPECT_NE(above.log.find("is at or above the largest"), std::string::npos);
+    EXPECT_LT(above.relaxation, 1.15 * bound);
+    // Below it, and with auto (0.85 of it), nothing diverges, and the tank stays at rest.
+    EXPECT_EQ(below.log.find(diverged), std::string::npos) << below.log;
+    EXPECT_EQ(automatic.log.find(diverged), std::string::npos) << automatic.log;
+    EXPECT_DOUBLE_EQ(automatic.relaxation, 0.85 * bound);
+    EXPECT_LE(automatic.stats.worstMeanCompression, 0.001);
+    EXPECT_LT(automatic.maxSpeed, 0.1);
 }

@@ -3,6 +3,7 @@
 
 #include "core/Strings.hpp"
 #include "io/TimeDirectories.hpp"
+#include "kernels/LatticeStability.hpp"
 #include "kernels/LatticeSum.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
 #include "solvers/common/StageTimer.hpp"
@@ -95,13 +96,23 @@ void IisphSolver<Dim, Kernel>::refuseCombinations(const io::SphDict& sph) {
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::setUpPressureSolve(const io::SphDict& sph, std::ostream& log) {
-    if (sph.kernel.smoothingLengthRatio > 1.6 && sph.pressureSolver.freeSurface) {
-        log << "Warning: " << sph.file << ": kernel.smoothingLengthRatio "
-            << core::formatNumber(sph.kernel.smoothingLengthRatio)
-            << " is above 1.6: with relaxation 0.5 the pressure solve diverged at 1.7 and 2.0 "
-               "in our tests, and the solver halves the relaxation when it does\n";
+    // The relaxation: the user's, or the largest the Jacobi sweep takes on this lattice with a
+    // margin (doc/theory.md §10.3), at most Ihmsen et al.'s 0.5.
+    const double scale =
+        models::SymmetricPressureGradient::forLattice<Dim>(W_, dx_, sph.kernel.latticeCorrection)
+            .latticeScale;
+    jacobiBound_ = 2.0 / kernels::latticeJacobiSpectralRadius<Dim>(W_, dx_, scale);
+    const double relaxation =
+        sph.pressureSolver.relaxation.value_or(std::min(0.5, jacobiMargin * jacobiBound_));
+    if (sph.pressureSolver.relaxation && relaxation >= jacobiBound_ &&
+        sph.pressureSolver.freeSurface) {
+        log << "Warning: " << sph.file << ": pressureSolver.relaxation "
+            << core::formatNumber(relaxation)
+            << " is at or above the largest with which the Jacobi sweep converges on this lattice, "
+            << core::formatNumber(jacobiBound_)
+            << " (doc/theory.md §10.3); the solver halves it when a solve diverges\n";
     }
-    pressureSettings_ = {sph.pressureSolver.relaxation, sph.pressureSolver.maxDensityError,
+    pressureSettings_ = {relaxation, sph.pressureSolver.maxDensityError,
                          sph.pressureSolver.minIterations, sph.pressureSolver.maxIterations,
                          sph.pressureSolver.warmStart};
     if (!sph.pressureSolver.freeSurface) {
@@ -172,9 +183,14 @@ void IisphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
                       core::formatNumber(sph.pressureSolver.relativeTolerance) + ", at most " +
                       std::to_string(pressureSettings_.maxIterations) + " iterations\n"
                 : "  pressure solve: relaxation " +
-                      core::formatNumber(pressureSettings_.relaxation) + ", maxDensityError " +
-                      core::formatNumber(pressureSettings_.maxDensityError) + ", iterations " +
-                      std::to_string(pressureSettings_.minIterations) + " to " +
+                      core::formatNumber(pressureSettings_.relaxation) +
+                      (sph.pressureSolver.relaxation
+                           ? std::string()
+                           : " (auto: the sweep converges on the lattice below " +
+                                 core::formatNumber(jacobiBound_) + ")") +
+                      ", warm start " + core::formatNumber(pressureSettings_.warmStart) +
+                      ", maxDensityError " + core::formatNumber(pressureSettings_.maxDensityError) +
+                      ", iterations " + std::to_string(pressureSettings_.minIterations) + " to " +
                       std::to_string(pressureSettings_.maxIterations) + "\n")
         << "  viscosity "
         << models::withViscosity(viscosity_, [](const auto& v) { return v.describe(); }) << ", "

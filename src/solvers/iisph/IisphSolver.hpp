@@ -119,6 +119,9 @@ private:
     std::optional<particles::PeriodicDomain<Dim>> domain_;
     solvers::AllowedBox<Dim> allowed_;
     PressureSolveSettings pressureSettings_;
+    double jacobiBound_ = 1.0; ///< 2 / mu_max of the lattice (doc/theory.md §10.3)
+    /// auto relaxation: this fraction of jacobiBound_ (the highest mode damped by 0.7 a sweep)
+    static constexpr double jacobiMargin = 0.85;
     PressureSolveResult lastSolve_;
     std::optional<PressureProjection<Dim>> projection_; ///< pressureSolver.freeSurface: false
     models::ViscosityModel viscosity_;                  ///< viscosity.model with its own keys

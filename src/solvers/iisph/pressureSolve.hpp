@@ -22,28 +22,36 @@
 //
 // warmStart (default 0.5, Ihmsen et al. 2014, Sec. 3.3) is the fraction of the last step's
 // pressure the solve starts from. The density error cannot see a pressure error that varies
-// slowly in space (its Laplacian is small), so a solve from half the hydrostatic pressure meets
-// maxDensityError (0.1 %) while the pressure is still short of it: in a 2D tank at rest
-// (Wendland C2 h/dx 1.39, dt 1 ms, 40 particles deep) the water fell a little in every step and
-// bounced, up to 0.15 m/s, and with warmStart 1 it stayed below 0.008 m/s, the bottom pressure
-// within 0.12 % of the weight. But with 1 nothing bounds the pressure's constant part where no
-// free surface anchors it: the periodic Poiseuille channel (iisph cleary, L/dx 20) blew up by
-// t = 0.11 s, the Stokes plate's error grew from 0.4 to 4.1 %, and the shifted dam break's
-// front error rose from 4.24 to 5.50 %. Hence 0.5 stays the default (doc/validation.md, tank
-// at rest).
+// slowly in space (its Laplacian is small), so a solve that stops at maxDensityError keeps much
+// of its first iterate. From half the last pressure at 0.1 %, a 2D tank at rest (Wendland C2
+// h/dx 1.39, dt 1 ms, 40 particles deep) falls a little in every step and bounces, up to
+// 0.2 m/s; from all of it the tank stays below 0.008 m/s, but the dam break's pressure lags its
+// flow (tutorials/wcsph/damBreak2D with iisph at a/dx 100: front 10.7 %, column 22 %, against
+// 4.5 and 5.0 % from half), and where no free surface anchors the pressure level its constant
+// part drifts: the periodic Poiseuille channel (iisph cleary, L/dx 20) blew up by t = 0.11 s,
+// the Stokes plate's error grew from 0.4 to 4.1 %. Solved to 1e-5 the two starts agree (front
+// 3.97 %, column 4.6 to 5.1 %; 8 and 5 times the time of 0.1 %), but so solved the
+// interior of tutorials/iisph/damBreak2D expands by 0.23 % (from half) to 0.48 % (3e-5 from all),
+// against 0.13 % at 0.1 % from half: the source max(rho, rho0) (predictAdvection.hpp) never
+// restores an expansion, and a looser solve hides it. Hence 0.5 and 0.1 % stay the defaults
+// (doc/validation.md, tank at rest).
 //
-// omega = 0.5 (the paper's) diverged in 3D (the benchmark scene at n = 20, Wendland C2 at
-// h/dx = 1.3) and in 2D from h/dx = 1.7; 0.3 converged there. So when the error grows to twice
-// the smallest of the solve, omega is halved for the rest of it, and the solver starts the next
-// solves from the reduced value (it says so in its log).
+// omega: the sweep multiplies a pressure mode of wavevector k by 1 - omega mu(k), with mu the
+// eigenvalue of D^-1 A, so it converges for omega < 2 / mu_max; on the lattice mu_max follows
+// from the kernel (kernels::latticeJacobiSpectralRadius): Wendland C2 at h/dx 1.39 has
+// 2 / mu_max = 0.68 in 2D and 0.39 in 3D, 0.48 in 2D at h/dx 1.7, which is why the paper's 0.5
+// diverged in 3D and in 2D from h/dx 1.7. relaxation auto (the default) is min(0.5, 0.85 x
+// 2 / mu_max): 0.5 in 2D, 0.34 in 3D at h/dx 1.39. Disordered particles may need less, so when
+// the error grows to twice the smallest of the solve, omega is halved for the rest of it, and
+// the solver starts the next solves from the reduced value (it says so in its log).
 //
 // Example specification (system/sphDict):
 //   pressureSolver:
-//     relaxation: 0.5
-//     maxDensityError: 0.001
+//     relaxation: auto
+//     maxDensityError: 3.0e-5
 //     minIterations: 2
 //     maxIterations: 100
-//     warmStart: 1
+//     warmStart: auto
 
 #include "core/Parallel.hpp"
 #include "solvers/iisph/IisphFields.hpp"

@@ -373,8 +373,11 @@ broken iisphTensileCorrection iisphSolver system/sphDict 10 "IISPH has no tensil
 broken iisphUnknownBoundary iisphSolver system/sphDict 10 "unknown boundary type 'dynamic' for iisph; valid boundary types: adami" < <(iisphDict "boundary:
   type: dynamic")
 
-broken iisphRelaxationOutOfRange iisphSolver system/sphDict 10 "expected a number in (0, 1], found '1.5'" < <(iisphDict "pressureSolver:
+broken iisphRelaxationOutOfRange iisphSolver system/sphDict 10 "expected a number in (0, 1] or auto, found '1.5'" < <(iisphDict "pressureSolver:
   relaxation: 1.5")
+
+broken iisphRelaxationNotANumber iisphSolver system/sphDict 10 "expected a number in (0, 1] or auto, found [1, 2]" < <(iisphDict "pressureSolver:
+  relaxation: [1, 2]")
 
 broken iisphClosedWithWalls iisphSolver system/sphDict 10 "freeSurface: false needs a domain periodic in every direction and no wall particles" < <(iisphDict "pressureSolver:
   freeSurface: false")

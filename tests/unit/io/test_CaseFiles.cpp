@@ -95,6 +95,7 @@ TEST(SphDict, DefaultsAndChecks) {
     EXPECT_DOUBLE_EQ(s.kernel.smoothingLengthRatio, 1.39);
     EXPECT_TRUE(s.kernel.latticeCorrection);
     EXPECT_DOUBLE_EQ(s.pressureSolver.warmStart, 0.5);
+    EXPECT_FALSE(s.pressureSolver.relaxation); // auto
     EXPECT_DOUBLE_EQ(s.time.endTime, 0.5);
     EXPECT_DOUBLE_EQ(s.time.courantNumber, 0.25);
     EXPECT_FALSE(s.time.fixedDeltaT);

@@ -102,3 +102,36 @@ TEST(LatticeStability, FastestModeIsAtTheZoneEdge) {
     EXPECT_NEAR(mode.wavevector.maxCoeff() * dx / M_PI, 1.0, 1e-12);
     EXPECT_NEAR(mode.wavevector.minCoeff(), 0.0, 1e-12);
 }
+
+// mu_max of IISPH's Jacobi sweep (doc/theory.md §10.3): a property of the kernel and h/dx alone,
+// linear in the gradient scale, at most the Cauchy-Schwarz bound (sum_b |grad W_b|)^2 /
+// sum_b |grad W_b|^2 and above 1 (the mode at the zone's diagonal adds several neighbours in
+// phase), and growing with the support (more neighbours act in phase on the slow modes).
+TYPED_TEST(LatticeConstants, JacobiSpectralRadiusIsALatticePropertyBelowItsBound) {
+    using K = typename TypeParam::Kernel;
+    constexpr int D = TypeParam::dim;
+    double last = 0.0;
+    for (const double ratio : {1.3, 1.39, 1.5, 2.0}) {
+        const K W(ratio * dx);
+        const double mu = latticeJacobiSpectralRadius<D>(W, dx);
+        EXPECT_NEAR(latticeJacobiSpectralRadius<D>(K(ratio * dx / 4), dx / 4), mu, 1e-9 * mu);
+        EXPECT_NEAR(latticeJacobiSpectralRadius<D>(W, dx, 1.02), 1.02 * mu, 1e-9 * mu);
+        double sum = 0.0, squares = 0.0;
+        for (const auto& x : latticePoints<D>(W.supportRadius(), dx)) {
+            sum += std::abs(W.F(x.norm())) * x.norm();
+            squares += std::pow(W.F(x.norm()) * x.norm(), 2);
+        }
+        EXPECT_LE(mu, sum * sum / squares) << ratio;
+        EXPECT_GT(mu, 1.0) << ratio;
+        EXPECT_GT(mu, last) << ratio;
+        last = mu;
+    }
+}
+
+// Wendland C2 at the default h/dx 1.39, against a separate evaluation of mu(k) on a 41 x 41 (2D)
+// and 17^3 (3D) grid of the zone: 2.904 and 5.011, so the relaxation 0.5 of Ihmsen et al.
+// (2014) is inside the 2D bound 0.69 and outside the 3D one, 0.40, as the solver found.
+TEST(LatticeJacobi, WendlandC2AtTheDefaultRatio) {
+    EXPECT_NEAR(latticeJacobiSpectralRadius<2>(WendlandC2<2>(1.39 * dx), dx), 2.904, 0.01);
+    EXPECT_NEAR(latticeJacobiSpectralRadius<3>(WendlandC2<3>(1.39 * dx), dx), 5.011, 0.03);
+}
