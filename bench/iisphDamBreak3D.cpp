@@ -4,12 +4,16 @@
 //
 //   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose]   (defaults: 30 20 both)
 //
+// steps may be a simulated time instead, "0.1s": the solver steps until it has simulated that
+// long (bench/compareSplishSplash compares the same stretch of flow with SPlisHSPlasH's IISPH).
+//
 // Mean density error 0.1 % (relaxation auto: at most 0.5, within the lattice's bound; 2 to 100
 // iterations), velocity-CFL time step
 // 0.3 h / max|v| capped at 5 ms, Morris viscosity (nu = 1e-6), Adami-extrapolated walls.
 // "like-for-like": cubic spline with h = dx (support 2 dx, as the peers' figures); "default":
-// Wendland C2 at h = 1.3 dx. Threads: OMP_NUM_THREADS. No output while stepping. Prints the
-// particle-steps per second, the pressure iterations per step and the cost of one iteration.
+// Wendland C2 at h = 1.39 dx (the project's default). Threads: OMP_NUM_THREADS. No output while
+// stepping. Prints the particle-steps per second, the pressure iterations per step and the cost of
+// one iteration.
 
 #include "kernels/Kernels.hpp"
 #include "solvers/iisph/IisphSolver.hpp"
@@ -30,8 +34,8 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 template <class Kernel>
-void run(const char* label, int n, int steps, const std::string& kernel, double hOverDx,
-         bool verbose) {
+void run(const char* label, int n, int maxSteps, double endTime, const std::string& kernel,
+         double hOverDx, bool verbose) {
     const auto t0 = Clock::now();
     auto data = bench::damBreakScene(n, kernel, hOverDx);
     data.sph.solver = "iisph";
@@ -45,7 +49,8 @@ void run(const char* label, int n, int steps, const std::string& kernel, double 
     const long iterationsBefore = solver.pressureIterations();
     double simulated = 0.0;
     const auto t1 = Clock::now();
-    for (int s = 0; s < steps; ++s) {
+    int steps = 0;
+    for (int s = 0; s < maxSteps && simulated < endTime * (1.0 - 1e-12); ++s, ++steps) {
         const double dt = solver.stableTimeStep();
         solver.advance(dt, solver.time() + dt);
         simulated += dt;
@@ -69,6 +74,9 @@ void run(const char* label, int n, int steps, const std::string& kernel, double 
         solver.particleCount() - solver.fluidParticleCount(), omp_get_max_threads(), steps);
     std::printf("  fluid particle-steps/s %.3g   ms/step %.1f   mean dt %.3g s   start-up %.2f s\n",
                 fluid * steps / wall, 1e3 * wall / steps, simulated / steps, startup);
+    std::printf(
+        "  simulated %.6g s in %.4g s of stepping: %.3g fluid particle-seconds per second\n",
+        simulated, wall, fluid * simulated / wall);
     std::printf("  pressure iterations per step %.1f, ms per iteration %.1f\n", iterations / steps,
                 pressureMs / iterations);
     if (const auto w = log.str().find("Warning"); w != std::string::npos) {
@@ -94,14 +102,18 @@ void run(const char* label, int n, int steps, const std::string& kernel, double 
 
 int main(int argc, char** argv) {
     const int n = argc > 1 ? std::atoi(argv[1]) : 30;
-    const int steps = argc > 2 ? std::atoi(argv[2]) : 20;
+    const std::string stepsArg = argc > 2 ? argv[2] : "20";
+    const bool byTime = !stepsArg.empty() && stepsArg.back() == 's';
+    const int steps = byTime ? 1000000 : std::atoi(stepsArg.c_str());
+    const double endTime = byTime ? std::atof(stepsArg.c_str()) : 1e300;
     const std::string which = argc > 3 ? argv[3] : "both";
     const bool verbose = argc > 4 && std::string(argv[4]) == "verbose";
     if (which == "both" || which == "likeForLike") {
-        run<kernels::CubicSpline<3>>("like-for-like", n, steps, "cubicSpline", 1.0, verbose);
+        run<kernels::CubicSpline<3>>("like-for-like", n, steps, endTime, "cubicSpline", 1.0,
+                                     verbose);
     }
     if (which == "both" || which == "default") {
-        run<kernels::WendlandC2<3>>("default", n, steps, "wendlandC2", 1.3, verbose);
+        run<kernels::WendlandC2<3>>("default", n, steps, endTime, "wendlandC2", 1.39, verbose);
     }
     return 0;
 }

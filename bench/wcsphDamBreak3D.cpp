@@ -9,7 +9,8 @@
 // particles (n = 30: 49 619; n = 47: 196 788). Tait gamma = 7, c0 = 10 sqrt(2 g H) = 62.6 m/s,
 // fixed dt = 0.4 dx / c0, Morris viscosity (nu = 1e-6), Fourtakas diffusion, Adami walls,
 // leapfrog. "like-for-like": cubic spline with h = dx (support 2 dx, as the peers' figures);
-// "default": Wendland C2 at h = 1.3 dx. Threads: OMP_NUM_THREADS. No output while stepping.
+// "default": Wendland C2 at h = 1.39 dx (the project's default). Threads: OMP_NUM_THREADS. No
+// output while stepping.
 
 #include "kernels/Kernels.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
@@ -81,7 +82,7 @@ int main(int argc, char** argv) {
         run<kernels::CubicSpline<3>>("like-for-like", n, steps, "cubicSpline", 1.0);
     }
     if (which == "both" || which == "default") {
-        run<kernels::WendlandC2<3>>("default", n, steps, "wendlandC2", 1.3);
+        run<kernels::WendlandC2<3>>("default", n, steps, "wendlandC2", 1.39);
     }
     return 0;
 }
