@@ -2,7 +2,8 @@
 // bench/iisphDamBreak3D: the benchmark scene of ../shared/docs/benchmark-scene.md with the IISPH
 // solver (BenchScene.hpp).
 //
-//   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose]   (defaults: 30 20 both)
+//   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose] [skin]
+//                                    (defaults: 30 20 both quiet, the solver's skin)
 //
 // steps may be a simulated time instead, "0.1s": the solver steps until it has simulated that
 // long (bench/compareSplishSplash compares the same stretch of flow with SPlisHSPlasH's IISPH).
@@ -35,9 +36,12 @@ namespace {
 
 template <class Kernel>
 void run(const char* label, int n, int maxSteps, double endTime, const std::string& kernel,
-         double hOverDx, bool verbose) {
+         double hOverDx, bool verbose, double skin) {
     const auto t0 = Clock::now();
     auto data = bench::damBreakScene(n, kernel, hOverDx);
+    if (skin >= 0.0) {
+        data.sph.neighbourSearch.skin = skin;
+    }
     data.sph.solver = "iisph";
     data.sph.time.fixedDeltaT.reset();
     data.sph.time.maxDeltaT = 0.005;
@@ -79,6 +83,7 @@ void run(const char* label, int n, int maxSteps, double endTime, const std::stri
         simulated, wall, fluid * simulated / wall);
     std::printf("  pressure iterations per step %.1f, ms per iteration %.1f\n", iterations / steps,
                 pressureMs / iterations);
+    std::printf("  neighbour listings %ld in %d steps\n", solver.neighbourListings(), steps);
     if (const auto w = log.str().find("Warning"); w != std::string::npos) {
         std::printf("  %s", log.str().substr(w, log.str().find('\n', w) - w + 1).c_str());
     }
@@ -108,12 +113,14 @@ int main(int argc, char** argv) {
     const double endTime = byTime ? std::atof(stepsArg.c_str()) : 1e300;
     const std::string which = argc > 3 ? argv[3] : "both";
     const bool verbose = argc > 4 && std::string(argv[4]) == "verbose";
+    const double skin = argc > 5 ? std::atof(argv[5]) : -1.0; // < 0: the solver's default
     if (which == "both" || which == "likeForLike") {
         run<kernels::CubicSpline<3>>("like-for-like", n, steps, endTime, "cubicSpline", 1.0,
-                                     verbose);
+                                     verbose, skin);
     }
     if (which == "both" || which == "default") {
-        run<kernels::WendlandC2<3>>("default", n, steps, endTime, "wendlandC2", 1.39, verbose);
+        run<kernels::WendlandC2<3>>("default", n, steps, endTime, "wendlandC2", 1.39, verbose,
+                                    skin);
     }
     return 0;
 }

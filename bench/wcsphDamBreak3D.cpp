@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: Apache-2.0
 // bench/wcsphDamBreak3D: the benchmark scene of doc/benchmark-scene.md with the WCSPH solver.
 //
-//   build/native/bin/wcsphDamBreak3D [n] [steps] [kernel]   (defaults: 30 40 both)
+//   build/native/bin/wcsphDamBreak3D [n] [steps] [kernel] [skin]   (defaults: 30 40 both, the
+//   solver's skin)
+//
+// skin: neighbourSearch.skin, the Verlet skin over the support radius (0: list every step).
 //
 // Tank x in [-2, 2], y in [0, 3], z in [-0.5, 0.5] m, open at the top, 3 layers of wall
 // particles; water x in [-2, -1], y in [0, 2] at rest against the x = -2 wall; cubic lattice
@@ -33,9 +36,15 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 template <class Kernel>
-void run(const char* label, int n, int steps, const std::string& kernel, double hOverDx) {
+void run(const char* label, int n, int steps, const std::string& kernel, double hOverDx,
+         double skin) {
     const auto t0 = Clock::now();
     auto data = bench::damBreakScene(n, kernel, hOverDx);
+    if (skin >= 0.0) {
+        data.sph.neighbourSearch.skin = skin;
+    }
+    const double skinUsed =
+        data.sph.neighbourSearch.skin.value_or(wcsph::WcsphSolver<3, Kernel>::defaultSkin);
     std::stringstream log;
     wcsph::WcsphSolver<3, Kernel> solver(std::move(data), log);
     const double startup = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -55,6 +64,8 @@ void run(const char* label, int n, int steps, const std::string& kernel, double 
         solver.particleCount() - solver.fluidParticleCount(), omp_get_max_threads(), steps);
     std::printf("  fluid particle-steps/s %.3g   ms/step %.1f   start-up %.2f s\n",
                 fluid * steps / wall, perStep, startup);
+    std::printf("  neighbour listings %ld in %d steps (skin %.3g of the support radius)\n",
+                solver.neighbourListings(), steps, skinUsed);
     std::printf("  pairs per step %.3g (%.1f per particle), pair interactions/s %.3g\n",
                 solver.pairCount(),
                 solver.pairCount() / static_cast<double>(solver.particleCount()),
@@ -78,11 +89,12 @@ int main(int argc, char** argv) {
     const int n = argc > 1 ? std::atoi(argv[1]) : 30;
     const int steps = argc > 2 ? std::atoi(argv[2]) : 40;
     const std::string which = argc > 3 ? argv[3] : "both";
+    const double skin = argc > 4 ? std::atof(argv[4]) : -1.0; // < 0: the case default
     if (which == "both" || which == "likeForLike") {
-        run<kernels::CubicSpline<3>>("like-for-like", n, steps, "cubicSpline", 1.0);
+        run<kernels::CubicSpline<3>>("like-for-like", n, steps, "cubicSpline", 1.0, skin);
     }
     if (which == "both" || which == "default") {
-        run<kernels::WendlandC2<3>>("default", n, steps, "wendlandC2", 1.39);
+        run<kernels::WendlandC2<3>>("default", n, steps, "wendlandC2", 1.39, skin);
     }
     return 0;
 }

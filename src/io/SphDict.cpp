@@ -61,7 +61,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
     dict.warnUnknownKeys({"solver", "dimensions", "particleSpacing", "domain", "kernel",
                           "equationOfState", "tensileCorrection", "viscosity", "pressureSolver",
                           "boundary", "time", "integrator", "functions", "densityDiffusion",
-                          "particleShifting"});
+                          "particleShifting", "neighbourSearch"});
     SphDict s;
     s.file = file.string();
     s.dictionary = dict;
@@ -72,6 +72,13 @@ SphDict readSphDict(const std::filesystem::path& file) {
     }
     if (dict.has("domain")) {
         s.domain = readDomain(dict.subDict("domain"), s.dimensions);
+    }
+
+    const auto search = dict.subDictOrEmpty("neighbourSearch");
+    search.warnUnknownKeys({"skin"});
+    if (search.has("skin")) {
+        s.neighbourSearch.skin = search.get<double>(
+            "skin", {[](const double& v) { return v >= 0.0 && v < 1.0; }, "a number in [0, 1)"});
     }
 
     const auto kernel = dict.subDictOrEmpty("kernel");

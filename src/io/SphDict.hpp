@@ -39,6 +39,14 @@ struct SphDict {
         bool latticeCorrection = true;      ///< the pressure gradient's lattice scale (§5.4)
     } kernel;
 
+    struct NeighbourSearch {
+        /// Verlet skin over the kernel's support radius: the neighbour lists hold the pairs
+        /// within (1 + skin) times the support, and are made again only when a particle has
+        /// moved half the skin (particles/NeighbourSearch.hpp); 0 lists every step. Empty: the
+        /// solver's default (WcsphSolver::defaultSkin, IisphSolver::defaultSkin).
+        std::optional<double> skin;
+    } neighbourSearch;
+
     struct EquationOfState {
         std::string model = "tait";      ///< a name of eos::EquationOfStateCatalogue
         double pressureDegree = 7.0;     ///< gamma

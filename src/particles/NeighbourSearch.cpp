@@ -12,12 +12,18 @@
 namespace sluice::particles {
 
 template <int Dim>
-NeighbourSearch<Dim>::NeighbourSearch(double radius, std::optional<PeriodicDomain<Dim>> domain)
-    : radius_(radius)
-    , radius2_(radius * radius) {
+NeighbourSearch<Dim>::NeighbourSearch(double radius, std::optional<PeriodicDomain<Dim>> domain,
+                                      double skin)
+    : radius_(radius + skin)
+    , radius2_((radius + skin) * (radius + skin))
+    , skin_(skin) {
     if (!(radius > 0.0) || !std::isfinite(radius)) {
         throw std::invalid_argument("NeighbourSearch: the radius must be positive");
     }
+    if (!(skin >= 0.0) || !std::isfinite(skin)) {
+        throw std::invalid_argument("NeighbourSearch: the skin must not be negative");
+    }
+    radius = radius_;
     if (domain) {
         for (int k = 0; k < Dim; ++k) {
             periodic_[k] = domain->periodic[k];
@@ -276,6 +282,20 @@ void NeighbourSearch<Dim>::listNeighbours(const std::vector<Vec>& positions,
 }
 
 template <int Dim>
+bool NeighbourSearch<Dim>::listsHold(const std::vector<Vec>& positions) const {
+    if (!(skin_ > 0.0) || listed_.size() != positions.size()) {
+        return false;
+    }
+    const auto n = static_cast<std::ptrdiff_t>(positions.size());
+    double largest = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : largest)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        largest = std::max(largest, separation(positions[i], listed_[i]).squaredNorm());
+    }
+    return largest <= 0.25 * skin_ * skin_;
+}
+
+template <int Dim>
 bool NeighbourSearch<Dim>::activeNear(const Vec& xi) const {
     const auto c = cellCoordinates(xi);
     constexpr long w = cellsPerRadius;
@@ -348,14 +368,22 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool use
         entries += count;
     }
     entries_ = entries;
+    if (skin_ > 0.0) {
+        listed_.resize(n);
+        const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < m; ++i) {
+            listed_[i] = positions[i];
+        }
+    }
 }
 
 template <int Dim>
 std::size_t NeighbourSearch<Dim>::memoryBytes() const {
-    std::size_t bytes = cellOfParticle_.capacity() * sizeof(long) +
-                        cellStart_.capacity() * sizeof(std::size_t) +
-                        sortedIndex_.capacity() * sizeof(std::size_t) +
-                        sortedPosition_.capacity() * sizeof(Vec) + lists_.capacity() * sizeof(List);
+    std::size_t bytes =
+        cellOfParticle_.capacity() * sizeof(long) + cellStart_.capacity() * sizeof(std::size_t) +
+        sortedIndex_.capacity() * sizeof(std::size_t) + sortedPosition_.capacity() * sizeof(Vec) +
+        lists_.capacity() * sizeof(List) + listed_.capacity() * sizeof(Vec);
     for (const auto& b : threadBuffers_) {
         bytes += b.capacity() * sizeof(Index);
     }

@@ -14,6 +14,11 @@
 //
 // Periodic directions need a period of at least 3 search radii (so that a particle meets at most
 // one image of another, and the cell stencil holds distinct cells).
+//
+// Verlet skin (Verlet 1967): with skin s > 0 the lists hold every pair within radius + s, and
+// they still hold every pair within radius until some particle has moved s / 2 from where it was
+// when they were listed; listsHold() says whether that is so, so that a solver lists again only
+// then. The extra pairs beyond the radius are the caller's to weigh: every kernel is 0 there.
 
 #include <Eigen/Core>
 
@@ -42,7 +47,9 @@ public:
 
     /// @param radius  search radius [m]: the kernel's support radius
     /// @param domain  required when any direction is periodic
-    explicit NeighbourSearch(double radius, std::optional<PeriodicDomain<Dim>> domain = {});
+    /// @param skin    Verlet skin [m]: the lists hold the pairs within radius + skin
+    explicit NeighbourSearch(double radius, std::optional<PeriodicDomain<Dim>> domain = {},
+                             double skin = 0.0);
 
     /// Bins `positions` into cells.
     void build(const std::vector<Vec>& positions);
@@ -58,8 +65,17 @@ public:
     /// The neighbour lists (with kinds, as findNeighbours) of the positions the cell list holds.
     void listNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind);
 
-    /// Neighbours j of particle i (j != i, distance < radius), after findNeighbours(); valid
-    /// until the next findNeighbours().
+    /// Whether the lists still hold every pair within the radius (not the skin) of `positions`:
+    /// the skin is positive, and no particle has moved more than half of it since they were
+    /// listed (and forgetLists() was not called since).
+    bool listsHold(const std::vector<Vec>& positions) const;
+    /// The next listsHold() is false (a solver lists again after it wrote its state, so that a
+    /// restart from that state lists the same pairs in the same order).
+    void forgetLists() { listed_.clear(); }
+    double skin() const { return skin_; }
+
+    /// Neighbours j of particle i (j != i, distance < radius + skin), after findNeighbours();
+    /// valid until the next findNeighbours().
     std::span<const Index> neighbours(std::size_t i) const {
         return {lists_[i].begin, lists_[i].count};
     }
@@ -87,6 +103,7 @@ public:
     /// The permutation that sorts particles by cell (new i = old cellOrder()[i]), after build().
     const std::vector<std::size_t>& cellOrder() const { return sortedIndex_; }
 
+    /// The listing radius: the search radius plus the skin.
     double radius() const { return radius_; }
     std::size_t cellCount() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
     /// Bytes held by the search structures (capacity, not size).
@@ -108,8 +125,10 @@ private:
         std::size_t count = 0;
     };
 
-    double radius_;
+    double radius_; ///< the search radius plus the skin
     double radius2_;
+    double skin_;
+    std::vector<Vec> listed_; ///< the positions the lists were made of (with a skin)
     std::array<bool, Dim> periodic_{};
     bool anyPeriodic_ = false;
     Vec period_ = Vec::Zero();

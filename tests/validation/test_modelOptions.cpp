@@ -8,17 +8,22 @@
 //   uniform absolute pressure p_bg, -2 p_bg / rho0^2 sum_b m_b grad_a W_ab (Eq. 3-13 with
 //   absolute pressure; doc/theory.md §4.1): nothing on the regular lattice, where the gradient
 //   sums vanish, and that much on a jittered one.
+// And an option that must not change the equations: the Verlet skin of the neighbour lists
+// (NeighbourSkin, at the end).
 
 #include "ValidationCase.hpp"
 #include "kernels/LatticeSum.hpp"
 #include "kernels/WendlandC2.hpp"
 #include "models/viscosity/MorrisViscosity.hpp"
+#include "solvers/iisph/IisphSolver.hpp"
 #include "solvers/wcsph/WcsphSolver.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <numbers>
 #include <random>
 #include <sstream>
@@ -149,4 +154,56 @@ TEST(ModelOptions, BackgroundPressureActsOnlyWhereTheGradientSumsDoNot) {
     EXPECT_LT(regularChange, 1e-9 * largest(regular0) + 1e-9);
     EXPECT_GT(largestChange, 1.0);
     EXPECT_LT(worst, 1e-9 * largestChange);
+}
+
+// neighbourSearch.skin (particles/NeighbourSearch.hpp, doc/theory.md §1.4) lists the pairs within
+// (1 + skin) support radii and lists again only when a particle has moved half the skin: the
+// extra pairs weigh 0 in every sum, so the skin changes only the order of the sums. The dam
+// breaks of tutorials/wcsph/damBreak2D and tutorials/iisph/damBreak2D run 0.03 s (violent flow:
+// the front at 1.5 m/s) with skin 0 and with skin 0.1 (WCSPH's default; IISPH's is 0): every
+// particle ends within 1e-9 m (1e-6 dx) of where it ends without the skin, with fewer listings
+// (measured: 57 instead of 998 for WCSPH, 38 instead of 75 for IISPH, whose steps are long).
+TEST(NeighbourSkin, ChangesOnlyTheOrderOfTheSums) {
+    for (const std::string solverName : {"wcsph", "iisph"}) {
+        std::map<std::int64_t, Vec2> reference;
+        long listings[2] = {0, 0};
+        long steps[2] = {0, 0};
+        double largest = 0.0;
+        for (const int withSkin : {0, 1}) {
+            validation::ValidationCase c(solverName + "/damBreak2D",
+                                         "skin_" + solverName + std::to_string(withSkin));
+            c.set("system/sphDict", "neighbourSearch.skin", withSkin ? "0.1" : "0");
+            c.generate<2>();
+            std::stringstream log;
+            const auto compare = [&](const auto& solver) {
+                const auto& set = solver.particles();
+                for (std::size_t i = 0; i < set.size(); ++i) {
+                    if (withSkin == 0) {
+                        reference[set.id[i]] = set.position[i];
+                    } else {
+                        largest =
+                            std::max(largest, (set.position[i] - reference[set.id[i]]).norm());
+                    }
+                }
+                listings[withSkin] = solver.neighbourListings();
+            };
+            const auto stepCounter = [&](double, bool) { ++steps[withSkin]; };
+            if (solverName == "wcsph") {
+                wcsph::WcsphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("wcsph"), log);
+                ASSERT_EQ(validation::run(solver, 0.03, 0.01, log, stepCounter), 0) << log.str();
+                compare(solver);
+            } else {
+                iisph::IisphSolver<2, kernels::WendlandC2<2>> solver(c.load<2>("iisph"), log);
+                ASSERT_EQ(validation::run(solver, 0.03, 0.01, log, stepCounter), 0) << log.str();
+                compare(solver);
+            }
+        }
+        std::printf("%s damBreak2D to t = 0.03 s: %ld listings in %ld steps without the skin, %ld "
+                    "with skin 0.1; largest position difference %.3g m\n",
+                    solverName.c_str(), listings[0], steps[0], listings[1], largest);
+        EXPECT_EQ(steps[0], steps[1]) << solverName;
+        EXPECT_LT(largest, 1e-9) << solverName;
+        EXPECT_GE(listings[0], steps[0]) << solverName;    // every step lists without it
+        EXPECT_LT(listings[1], listings[0]) << solverName; // fewer with it
+    }
 }

@@ -11,6 +11,7 @@
 #include "models/viscosity/ViscosityModels.hpp"
 #include "particles/NeighbourSearch.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -35,6 +36,26 @@ std::optional<particles::PeriodicDomain<Dim>> periodicDomain(const io::SphDict& 
         d.periodic[k] = sph.domain->periodic[k];
     }
     return d;
+}
+
+/// The Verlet skin [m] of the solvers' neighbour lists: neighbourSearch.skin (or the solver's
+/// `solverDefault`) times the kernel's support radius, less where a periodic period would then
+/// hold fewer than 3 listing radii (particles::NeighbourSearch), and 0 for an ARKODE
+/// integrator, which lists at every stage.
+template <int Dim>
+double verletSkin(const io::SphDict& sph, double supportRadius, double solverDefault) {
+    if (sph.integrator.type == "arkode") {
+        return 0.0;
+    }
+    double skin = sph.neighbourSearch.skin.value_or(solverDefault) * supportRadius;
+    if (const auto d = periodicDomain<Dim>(sph)) {
+        for (int k = 0; k < Dim; ++k) {
+            if (d->periodic[k]) {
+                skin = std::min(skin, (d->max[k] - d->min[k]) / 3.0 - supportRadius);
+            }
+        }
+    }
+    return std::max(skin, 0.0);
 }
 
 /// A warning for each of `sections` that system/sphDict has and `solver` does not read

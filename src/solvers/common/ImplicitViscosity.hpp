@@ -206,8 +206,8 @@ ImplicitViscosity<Dim>::solve(particles::ParticleSet<Dim>& set,
                 entry_[start_[w] + j] = Wwf;
                 sum += Wwf;
             }
-            for (std::size_t j = 0; j < list.size(); ++j) {
-                entry_[start_[w] + j] /= sum;
+            for (std::size_t j = 0; j < list.size() && sum > 0.0; ++j) {
+                entry_[start_[w] + j] /= sum; // sum 0: the listed fluid is all in the skin
             }
         }
     }

@@ -28,7 +28,8 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     : set_(std::move(data.start.particles))
     , log_(&log)
     , W_(data.sph.kernel.smoothingLengthRatio * data.particleSpacing)
-    , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph))
+    , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph),
+              solvers::verletSkin<Dim>(data.sph, W_.supportRadius(), defaultSkin))
     , domain_(solvers::periodicDomain<Dim>(data.sph))
     , allowed_(solvers::allowedBox(set_, W_.supportRadius(), domain_))
     , viscosity_(solvers::createViscosity(data, W_))
@@ -251,15 +252,21 @@ void IisphSolver<Dim, Kernel>::advance(double dt, double newTime) {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::updateNeighbours() {
     const solvers::StageTimer timer(stageTimes_.neighbours);
-    // Keep the particles in cell order (the pressures, the warm start, move with them), then
-    // list the neighbours and evaluate their kernels once for the step (PairKernels.hpp).
-    search_.build(set_.position);
-    set_.reorder(search_.cellOrder());
-    if (implicitViscosity_) {
-        implicitViscosity_->reorder(search_.cellOrder());
+    // The lists hold until a particle has moved half the skin (NeighbourSearch.hpp), or the
+    // state was written: a restart from it lists again, so the run lists again too. Otherwise
+    // keep the particles in cell order (the pressures, the warm start, move with them), then
+    // list the neighbours. Their kernels are evaluated once per step (PairKernels.hpp).
+    if (wroteState_ || !search_.listsHold(set_.position)) {
+        wroteState_ = false;
+        ++listings_;
+        search_.build(set_.position);
+        set_.reorder(search_.cellOrder());
+        if (implicitViscosity_) {
+            implicitViscosity_->reorder(search_.cellOrder());
+        }
+        search_.adoptCellOrder();
+        search_.listNeighbours(set_.position, set_.kind);
     }
-    search_.adoptCellOrder();
-    search_.listNeighbours(set_.position, set_.kind);
     computePairKernels(set_, search_, W_, pairKernels_);
 }
 
@@ -401,6 +408,7 @@ solvers::StepReport IisphSolver<Dim, Kernel>::report() const {
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
+    wroteState_ = true;
     io::writeTimeDirectory<Dim>(
         caseDir, time_, set_, dx_,
         extras(implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{}));

@@ -26,7 +26,8 @@ template <int Dim, class Kernel>
 WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream& log)
     : set_(std::move(data.start.particles))
     , W_(data.sph.kernel.smoothingLengthRatio * data.particleSpacing)
-    , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph))
+    , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph),
+              solvers::verletSkin<Dim>(data.sph, W_.supportRadius(), defaultSkin))
     , domain_(solvers::periodicDomain<Dim>(data.sph))
     , eos_(data.fluid.density, data.soundSpeed, data.sph.equationOfState.pressureDegree,
            data.sph.equationOfState.backgroundPressure)
@@ -136,12 +137,13 @@ void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& d
     const auto* a = data.start.extras.array("acceleration");
     const auto* r = data.start.extras.array("densityRate");
     const auto rate = data.start.extras.fieldValues.find("maxViscousRate");
-    // The particles were written in cell order, so this leaves their order as it is and
-    // gives the neighbour lists the first density update needs.
-    updateNeighbours();
-    if (data.restarted && a && r && a->components == 3 &&
-        rate != data.start.extras.fieldValues.end()) {
-        // Continue from the acceleration the last step left, bit for bit.
+    const bool continuing = data.restarted && a && r && a->components == 3 &&
+                            rate != data.start.extras.fieldValues.end();
+    if (continuing) {
+        // Continue from the acceleration the last step left, bit for bit. The particles are
+        // in the order of the run's last listing; the run that wrote them listed again (and
+        // reordered) in its next step, after the drift, and so does the first step here: the
+        // lists made now keep the order.
         for (std::size_t i = 0; i < set_.size(); ++i) {
             for (int k = 0; k < Dim; ++k) {
                 acceleration_[i][k] = a->values[3 * i + static_cast<std::size_t>(k)];
@@ -149,7 +151,15 @@ void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& d
             densityRate_[i] = r->values[i];
         }
         maxViscousRate_ = rate->second;
-    } else {
+        {
+            const solvers::StageTimer timer(stageTimes_.neighbours);
+            search_.findNeighbours(set_.position, set_.kind);
+        }
+        wroteState_ = true;
+        return;
+    }
+    updateNeighbours(); // the lists the first density update needs
+    {
         computeFluidPressure();
         updateWalls(time_, 0.0);
         computeAcceleration();
@@ -402,6 +412,13 @@ void WcsphSolver<Dim, Kernel>::drift(double dt) {
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::updateNeighbours() {
     const solvers::StageTimer timer(stageTimes_.neighbours);
+    // The lists hold until a particle has moved half the skin (NeighbourSearch.hpp), or the
+    // state was written: a restart from it lists again, so the run lists again too.
+    if (!wroteState_ && search_.listsHold(set_.position)) {
+        return;
+    }
+    wroteState_ = false;
+    ++listings_;
     // Keep the particles in cell order, then list the neighbours (the cell list follows the
     // reorder instead of binning the particles a second time).
     search_.build(set_.position);
@@ -557,6 +574,7 @@ io::Extras WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
+    wroteState_ = true;
     io::writeTimeDirectory<Dim>(
         caseDir, time_, set_, dx_,
         extras(acceleration_, densityRate_, maxViscousRate_,

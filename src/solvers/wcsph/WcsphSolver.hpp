@@ -68,6 +68,10 @@ public:
     const Kernel& kernel() const { return W_; }
     /// Neighbour pairs of the last search (each pair once).
     double pairCount() const { return 0.5 * static_cast<double>(search_.entryCount()); }
+    long neighbourListings() const { return listings_; }
+    /// neighbourSearch.skin when the case gives none: WCSPH's steps move a particle a small
+    /// part of the skin (0.4 dx / c0 each), so the lists last many steps (doc/theory.md §1.4).
+    static constexpr double defaultSkin = 0.1;
     double soundSpeed() const { return eos_.soundSpeed(); }
     /// Milliseconds spent in each stage so far.
     struct StageTimes {
@@ -128,6 +132,8 @@ private:
 
     Kernel W_;
     particles::NeighbourSearch<Dim> search_;
+    mutable bool wroteState_ = false; ///< write() was called: the next step lists again
+    long listings_ = 0;               ///< neighbour listings so far (Verlet skin)
     std::optional<particles::PeriodicDomain<Dim>> domain_;
     eos::TaitEquationOfState eos_;
     models::MonaghanTensileCorrection tensile_;

@@ -298,6 +298,9 @@ solverDict() { # the base sphDict with the given lines appended
 broken solverUnknownViscosity wcsphSolver system/sphDict 10 "key 'viscosity.model': expected one of morris, cleary, artificial, none, found 'laminar'" < <(solverDict "viscosity:
   model: laminar")
 
+broken solverSkinOutOfRange wcsphSolver system/sphDict 10 "key 'neighbourSearch.skin': expected a number in [0, 1), found '1.5'" < <(solverDict "neighbourSearch:
+  skin: 1.5")
+
 broken solverUnknownIntegrator wcsphSolver system/sphDict 10 "expected one of leapfrog, symplecticEuler, arkode" < <(solverDict "integrator:
   type: rungeKutta")
 

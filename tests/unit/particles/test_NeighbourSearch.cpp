@@ -301,3 +301,64 @@ TEST(NeighbourSearch, RefusesAPositionThatIsNotFinite) {
     search.findNeighbours(positions);
     EXPECT_EQ(search.neighbours(0).size(), 2u);
 }
+
+// Verlet skin: the lists hold the pairs within radius + skin (brute force), listsHold() stays true
+// while every particle has moved at most half the skin (and then the lists still hold every pair
+// within the radius of the moved particles), and turns false past it or after forgetLists().
+TEST(NeighbourSearch, TheSkinListsMoreAndHoldsUntilAParticleMovedHalfOfIt) {
+    constexpr int D = 3;
+    const double radius = 0.1, skin = 0.02;
+    auto x = randomCloud<D>(1500, 1.0, 7);
+    const std::optional<PeriodicDomain<D>> domain = unitDomain<D>({true, false, true});
+    NeighbourSearch<D> search(radius, domain, skin);
+    EXPECT_DOUBLE_EQ(search.radius(), radius + skin);
+    EXPECT_FALSE(search.listsHold(x)); // nothing listed yet
+    search.findNeighbours(x);
+    EXPECT_TRUE(search.listsHold(x));
+    std::size_t inSkin = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto list = search.neighbours(i);
+        const std::set<std::uint32_t> found(list.begin(), list.end());
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            const double d = bruteDistance<D>(x[i], x[j], domain);
+            if (j != i && d < radius + skin - 1e-12) {
+                EXPECT_EQ(found.count(static_cast<std::uint32_t>(j)), 1u) << i << " " << j;
+                inSkin += d >= radius ? 1 : 0;
+            }
+        }
+    }
+    EXPECT_GT(inSkin, x.size()); // the skin holds pairs beyond the radius
+    // Every particle moves by just under half the skin: the lists hold, and they hold every
+    // pair within the radius of the moved particles.
+    std::mt19937 rng(3);
+    std::normal_distribution<double> g(0.0, 1.0);
+    auto moved = x;
+    for (auto& p : moved) {
+        Vec<D> dir(g(rng), g(rng), g(rng));
+        p += 0.499 * skin * dir.normalized();
+    }
+    EXPECT_TRUE(search.listsHold(moved));
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto list = search.neighbours(i);
+        const std::set<std::uint32_t> found(list.begin(), list.end());
+        for (std::size_t j = 0; j < x.size(); ++j) {
+            if (j != i && bruteDistance<D>(moved[i], moved[j], domain) < radius) {
+                EXPECT_EQ(found.count(static_cast<std::uint32_t>(j)), 1u) << i << " " << j;
+            }
+        }
+    }
+    // One particle past half the skin: they do not hold.
+    moved[42] = x[42] + Vec<D>(0.501 * skin, 0.0, 0.0);
+    EXPECT_FALSE(search.listsHold(moved));
+    // A wrap across the periodic x direction is no displacement.
+    auto wrapped = x;
+    wrapped[5][0] += 1.0;
+    EXPECT_TRUE(search.listsHold(wrapped));
+    search.forgetLists();
+    EXPECT_FALSE(search.listsHold(x));
+    // Without a skin the lists never hold: the solvers list every step.
+    NeighbourSearch<D> plain(radius, domain);
+    plain.findNeighbours(x);
+    EXPECT_FALSE(plain.listsHold(x));
+    EXPECT_THROW(NeighbourSearch<D>(radius, domain, -0.01), std::invalid_argument);
+}
