@@ -70,7 +70,7 @@ struct SphDict {
     } viscosity;
 
     struct PressureSolver {
-        /// omega of the Jacobi sweep; empty: auto, min(0.5, 1.5 / mu_max) of the lattice
+        /// omega of the Jacobi sweep; empty: auto, min(0.5, 0.85 x 2 / mu_max) of the lattice
         std::optional<double> relaxation;
         double maxDensityError = 0.001;
         int minIterations = 2;

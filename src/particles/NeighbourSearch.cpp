@@ -23,7 +23,6 @@ NeighbourSearch<Dim>::NeighbourSearch(double radius, std::optional<PeriodicDomai
     if (!(skin >= 0.0) || !std::isfinite(skin)) {
         throw std::invalid_argument("NeighbourSearch: the skin must not be negative");
     }
-    radius = radius_;
     if (domain) {
         for (int k = 0; k < Dim; ++k) {
             periodic_[k] = domain->periodic[k];
@@ -32,15 +31,16 @@ NeighbourSearch<Dim>::NeighbourSearch(double radius, std::optional<PeriodicDomai
             }
             anyPeriodic_ = true;
             const double length = domain->max[k] - domain->min[k];
-            if (!(length >= 3.0 * radius)) {
+            if (!(length >= 3.0 * radius_)) {
                 throw std::invalid_argument(
                     "a periodic direction needs a period of at least 3 kernel support radii (" +
-                    std::to_string(3.0 * radius) + " m), found " + std::to_string(length) + " m");
+                    std::to_string(3.0 * radius_) + " m with the skin), found " +
+                    std::to_string(length) + " m");
             }
             period_[k] = length;
             invPeriod_[k] = 1.0 / length;
             origin_[k] = domain->min[k];
-            cells_[k] = static_cast<long>(std::floor(length * cellsPerRadius / radius));
+            cells_[k] = static_cast<long>(std::floor(length * cellsPerRadius / radius_));
             cellSize_[k] = length / static_cast<double>(cells_[k]);
             invCellSize_[k] = 1.0 / cellSize_[k];
         }
@@ -368,6 +368,7 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool use
         entries += count;
     }
     entries_ = entries;
+    ++listings_;
     if (skin_ > 0.0) {
         listed_.resize(n);
         const auto m = static_cast<std::ptrdiff_t>(n);

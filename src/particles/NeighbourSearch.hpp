@@ -72,7 +72,8 @@ public:
     /// The next listsHold() is false (a solver lists again after it wrote its state, so that a
     /// restart from that state lists the same pairs in the same order).
     void forgetLists() { listed_.clear(); }
-    double skin() const { return skin_; }
+    /// How many times the lists were made.
+    long listings() const { return listings_; }
 
     /// Neighbours j of particle i (j != i, distance < radius + skin), after findNeighbours();
     /// valid until the next findNeighbours().
@@ -129,6 +130,7 @@ private:
     double radius2_;
     double skin_;
     std::vector<Vec> listed_; ///< the positions the lists were made of (with a skin)
+    long listings_ = 0;
     std::array<bool, Dim> periodic_{};
     bool anyPeriodic_ = false;
     Vec period_ = Vec::Zero();

@@ -258,7 +258,6 @@ void IisphSolver<Dim, Kernel>::updateNeighbours() {
     // list the neighbours. Their kernels are evaluated once per step (PairKernels.hpp).
     if (wroteState_ || !search_.listsHold(set_.position)) {
         wroteState_ = false;
-        ++listings_;
         search_.build(set_.position);
         set_.reorder(search_.cellOrder());
         if (implicitViscosity_) {

@@ -71,7 +71,7 @@ public:
     const PressureSolveResult& lastSolve() const { return lastSolve_; }
     const Kernel& kernel() const { return W_; }
     double pairCount() const { return 0.5 * static_cast<double>(search_.entryCount()); }
-    long neighbourListings() const { return listings_; }
+    long neighbourListings() const { return search_.listings(); }
     /// neighbourSearch.skin when the case gives none: at the velocity CFL a step moves the
     /// fastest particle 0.3 h, more than half a skin of 0.1, so lists would not last and their
     /// extra pairs would cost every pressure sweep (doc/theory.md §1.4).
@@ -122,7 +122,6 @@ private:
     Kernel W_;
     particles::NeighbourSearch<Dim> search_;
     mutable bool wroteState_ = false; ///< write() was called: the next step lists again
-    long listings_ = 0;               ///< neighbour listings so far (Verlet skin)
     std::optional<particles::PeriodicDomain<Dim>> domain_;
     solvers::AllowedBox<Dim> allowed_;
     PressureSolveSettings pressureSettings_;

@@ -39,7 +39,7 @@
 // omega: the sweep multiplies a pressure mode of wavevector k by 1 - omega mu(k), with mu the
 // eigenvalue of D^-1 A, so it converges for omega < 2 / mu_max; on the lattice mu_max follows
 // from the kernel (kernels::latticeJacobiSpectralRadius): Wendland C2 at h/dx 1.39 has
-// 2 / mu_max = 0.68 in 2D and 0.39 in 3D, 0.48 in 2D at h/dx 1.7, which is why the paper's 0.5
+// 2 / mu_max = 0.69 in 2D and 0.40 in 3D, 0.48 in 2D at h/dx 1.7, which is why the paper's 0.5
 // diverged in 3D and in 2D from h/dx 1.7. relaxation auto (the default) is min(0.5, 0.85 x
 // 2 / mu_max): 0.5 in 2D, 0.34 in 3D at h/dx 1.39. Disordered particles may need less, so when
 // the error grows to twice the smallest of the solve, omega is halved for the rest of it, and
@@ -48,10 +48,10 @@
 // Example specification (system/sphDict):
 //   pressureSolver:
 //     relaxation: auto
-//     maxDensityError: 3.0e-5
+//     maxDensityError: 0.001
 //     minIterations: 2
 //     maxIterations: 100
-//     warmStart: auto
+//     warmStart: 0.5
 
 #include "core/Parallel.hpp"
 #include "solvers/iisph/IisphFields.hpp"

@@ -159,11 +159,9 @@ void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& d
         return;
     }
     updateNeighbours(); // the lists the first density update needs
-    {
-        computeFluidPressure();
-        updateWalls(time_, 0.0);
-        computeAcceleration();
-    }
+    computeFluidPressure();
+    updateWalls(time_, 0.0);
+    computeAcceleration();
 }
 
 template <int Dim, class Kernel>
@@ -418,7 +416,6 @@ void WcsphSolver<Dim, Kernel>::updateNeighbours() {
         return;
     }
     wroteState_ = false;
-    ++listings_;
     // Keep the particles in cell order, then list the neighbours (the cell list follows the
     // reorder instead of binning the particles a second time).
     search_.build(set_.position);

@@ -68,7 +68,7 @@ public:
     const Kernel& kernel() const { return W_; }
     /// Neighbour pairs of the last search (each pair once).
     double pairCount() const { return 0.5 * static_cast<double>(search_.entryCount()); }
-    long neighbourListings() const { return listings_; }
+    long neighbourListings() const { return search_.listings(); }
     /// neighbourSearch.skin when the case gives none: WCSPH's steps move a particle a small
     /// part of the skin (0.4 dx / c0 each), so the lists last many steps (doc/theory.md §1.4).
     static constexpr double defaultSkin = 0.1;
@@ -133,7 +133,6 @@ private:
     Kernel W_;
     particles::NeighbourSearch<Dim> search_;
     mutable bool wroteState_ = false; ///< write() was called: the next step lists again
-    long listings_ = 0;               ///< neighbour listings so far (Verlet skin)
     std::optional<particles::PeriodicDomain<Dim>> domain_;
     eos::TaitEquationOfState eos_;
     models::MonaghanTensileCorrection tensile_;
