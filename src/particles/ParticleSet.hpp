@@ -12,13 +12,14 @@
 
 namespace sluice::particles {
 
-/// Permutes `field` so that the new element i is the old element order[i], through `scratch`
+/// Gathers `field` so that the new element i is the old element order[i], through `scratch`
 /// (which keeps its capacity, so a permutation every step allocates nothing after the first).
+/// `order` is a permutation, or a shorter list of the elements to keep.
 template <class T>
 void applyOrder(std::vector<T>& field, std::vector<T>& scratch,
                 const std::vector<std::size_t>& order) {
-    scratch.resize(field.size());
-    const auto n = static_cast<std::ptrdiff_t>(field.size());
+    scratch.resize(order.size());
+    const auto n = static_cast<std::ptrdiff_t>(order.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         scratch[i] = field[order[i]];
@@ -74,13 +75,15 @@ public:
         if (order.size() != size()) {
             throw std::invalid_argument("ParticleSet::reorder: permutation of the wrong size");
         }
-        applyOrder(position, scratchVec_, order);
-        applyOrder(velocity, scratchVec_, order);
-        applyOrder(density, scratchDouble_, order);
-        applyOrder(pressure, scratchDouble_, order);
-        applyOrder(mass, scratchDouble_, order);
-        applyOrder(kind, scratchInt_, order);
-        applyOrder(id, scratchId_, order);
+        gather(order);
+    }
+
+    /// Keeps the particles `kept` (indices, in the order given) and drops the others.
+    void keep(const std::vector<std::size_t>& kept) {
+        if (kept.size() > size()) {
+            throw std::invalid_argument("ParticleSet::keep: more particles kept than there are");
+        }
+        gather(kept);
     }
 
     /// Every field has the same length.
@@ -91,6 +94,16 @@ public:
     }
 
 private:
+    void gather(const std::vector<std::size_t>& order) {
+        applyOrder(position, scratchVec_, order);
+        applyOrder(velocity, scratchVec_, order);
+        applyOrder(density, scratchDouble_, order);
+        applyOrder(pressure, scratchDouble_, order);
+        applyOrder(mass, scratchDouble_, order);
+        applyOrder(kind, scratchInt_, order);
+        applyOrder(id, scratchId_, order);
+    }
+
     template <class F>
     void forEachField(F&& f) {
         f(position);

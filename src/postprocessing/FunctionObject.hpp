@@ -51,6 +51,7 @@ struct FieldContext {
     const particles::ParticleSet<Dim>& set;
     const particles::NeighbourSearch<Dim>& search;
     const Physics<Dim>& physics;
+    double removedMass = 0.0; ///< of the fluid particles removed since t = 0 [kg (2D: kg/m)]
 };
 
 /// One output file: its name (without .dat), `#` lines above the column names, the columns

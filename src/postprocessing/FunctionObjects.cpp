@@ -77,31 +77,38 @@ FunctionObjects<Dim>::FunctionObjects(const core::Dictionary& functions, double 
     }
 }
 
+void clearLaterOutput(const fs::path& dir, double startTime, bool restarted) {
+    if (!restarted) {
+        fs::remove_all(dir);
+        return;
+    }
+    if (!fs::exists(dir)) {
+        return;
+    }
+    for (const auto& sub : fs::directory_iterator(dir)) {
+        double t = 0.0;
+        try {
+            t = std::stod(sub.path().filename().string());
+        } catch (const std::exception&) {
+            continue; // not a start-time directory
+        }
+        if (t >= startTime - 1e-12 * std::max(1.0, std::abs(startTime))) {
+            fs::remove_all(sub.path());
+            continue;
+        }
+        for (const auto& file : fs::directory_iterator(sub.path())) {
+            if (file.path().extension() == ".dat") {
+                trimAfter(file.path(), startTime);
+            }
+        }
+    }
+}
+
 template <int Dim>
 void FunctionObjects<Dim>::open(const fs::path& caseDir, double startTime, bool restarted) {
     for (auto& e : entries_) {
         const fs::path dir = caseDir / "postProcessing" / e.name;
-        if (!restarted) {
-            fs::remove_all(dir);
-        } else if (fs::exists(dir)) {
-            for (const auto& sub : fs::directory_iterator(dir)) {
-                double t = 0.0;
-                try {
-                    t = std::stod(sub.path().filename().string());
-                } catch (const std::exception&) {
-                    continue; // not a start-time directory
-                }
-                if (t >= startTime - 1e-12 * std::max(1.0, std::abs(startTime))) {
-                    fs::remove_all(sub.path());
-                    continue;
-                }
-                for (const auto& file : fs::directory_iterator(sub.path())) {
-                    if (file.path().extension() == ".dat") {
-                        trimAfter(file.path(), startTime);
-                    }
-                }
-            }
-        }
+        clearLaterOutput(dir, startTime, restarted);
         const fs::path out = dir / core::timeName(startTime);
         fs::create_directories(out);
         for (const auto& q : e.object->quantities()) {
@@ -137,7 +144,8 @@ void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& 
             search_.build(set.position);
             searched = true;
         }
-        const auto rows = e.object->evaluate(FieldContext<Dim>{set, search_, physics_});
+        const auto rows =
+            e.object->evaluate(FieldContext<Dim>{set, search_, physics_, removedMass_});
         for (std::size_t q = 0; q < rows.size() && q < e.files.size(); ++q) {
             std::string line = number(t);
             for (const double v : rows[q]) {

@@ -31,6 +31,11 @@
 
 namespace sluice::postprocessing {
 
+/// Makes postProcessing/<name>/ (`dir`) ready for a run from startTime: a fresh run removes it;
+/// a restart removes the start-time directories from startTime on and the rows after startTime
+/// from the .dat files of the earlier ones, so that the restarted run's rows follow on.
+void clearLaterOutput(const std::filesystem::path& dir, double startTime, bool restarted);
+
 template <int Dim>
 class FunctionObjects {
 public:
@@ -47,6 +52,8 @@ public:
     bool empty() const { return entries_.empty(); }
     /// Evaluates the objects due at time t and appends their rows (flushed).
     void execute(double t, const particles::ParticleSet<Dim>& set, bool force = false);
+    /// The mass of the fluid particles removed since t = 0 (solvers/common/Outflow.hpp).
+    void setRemovedMass(double mass) { removedMass_ = mass; }
 
 private:
     struct Entry {
@@ -59,6 +66,7 @@ private:
     std::vector<Entry> entries_;
     Physics<Dim> physics_;
     particles::NeighbourSearch<Dim> search_;
+    double removedMass_ = 0.0;
 };
 
 extern template class FunctionObjects<2>;

@@ -5,6 +5,9 @@
 //   mass           sum m [kg (2D: kg/m)]
 //   meanDensityError, maxDensityError   |rho / rho0 - 1| [-]
 //   fluidParticles the count
+//   removedMass    of the fluid particles removed for leaving the allowed region since t = 0
+//                  (solvers/common/Outflow.hpp) [kg (2D: kg/m)]; mass + removedMass is the
+//                  start's mass
 //
 // Example specification (system/sphDict):
 //   functions:
@@ -27,10 +30,10 @@ public:
     bool needsSearch() const override { return false; }
 
     std::vector<Quantity> quantities() const override {
-        return {
-            {"summary",
-             {"Summary of the fluid particles"},
-             {"kineticEnergy", "mass", "meanDensityError", "maxDensityError", "fluidParticles"}}};
+        return {{"summary",
+                 {"Summary of the fluid particles"},
+                 {"kineticEnergy", "mass", "meanDensityError", "maxDensityError", "fluidParticles",
+                  "removedMass"}}};
     }
 
     std::vector<std::vector<double>> evaluate(const FieldContext<Dim>& c) const override {
@@ -49,7 +52,7 @@ public:
             ++count;
         }
         return {{energy, mass, count ? errorSum / static_cast<double>(count) : 0.0, errorMax,
-                 static_cast<double>(count)}};
+                 static_cast<double>(count), c.removedMass}};
     }
 };
 

@@ -2,10 +2,10 @@
 #pragma once
 // What the log line reports and what counts as a blow-up, the same for every solver.
 //
-// A blow-up is, for any fluid particle: a non-finite position, velocity or density; a position
-// farther outside the box of the start particles than half that box's size plus 3 support radii
-// (or, with a domain, farther than 3 support radii outside it along a non-periodic direction);
-// or a density error |rho / rho0 - 1| over 100 %. The message names the first bad particles.
+// A blow-up is, for any fluid particle: a non-finite position, velocity or density; a leak, a
+// particle inside a wall (WallLeaks below); or a density error |rho / rho0 - 1| over 100 %.
+// The message names the first bad particles. A particle that leaves the allowed region is not a
+// blow-up: Outflow.hpp removes it.
 
 #include "core/Strings.hpp"
 #include "particles/NeighbourSearch.hpp"
@@ -80,68 +80,103 @@ std::size_t fluidCount(const particles::ParticleSet<Dim>& set) {
     return count;
 }
 
-/// The box a fluid particle must stay in.
-template <int Dim>
-struct AllowedBox {
-    Eigen::Matrix<double, Dim, 1> min;
-    Eigen::Matrix<double, Dim, 1> max;
+/// The leak check: a fluid particle a spacing or so behind a wall's surface has crossed it.
+/// Its wall fraction, dx^d sum_walls W(r_aw) over the same sum for a full lattice of spacing dx
+/// around it, is 0.5 on a flat wall's surface (the kernel's support half in the wall), 0.2 to
+/// 0.3 for a particle resting on it (dx / 2 off the surface), up to 0.65 in a right-angled
+/// corner, 0.7 to 0.8 on the first wall layer (dx / 2 into the wall) and 0.83 to 0.95 a spacing
+/// into it, for the catalogue's kernels with h / dx from 1.2 to 2; `limit` is 0.8. Walls thinner
+/// than the kernel support give less inside them: a leak through such a wall may pass unseen.
+template <int Dim, class Kernel>
+class WallLeaks {
+public:
+    static constexpr double limit = 0.8;
+
+    WallLeaks(const Kernel& W, double dx)
+        : W_(W)
+        , volume_(std::pow(dx, Dim)) {
+        const int reach = static_cast<int>(std::ceil(W.supportRadius() / dx));
+        double sum = 0.0;
+        for (int i = -reach; i <= reach; ++i) {
+            for (int j = -reach; j <= reach; ++j) {
+                for (int k = Dim == 3 ? -reach : 0; k <= (Dim == 3 ? reach : 0); ++k) {
+                    sum += W.W(dx * std::sqrt(double(i * i + j * j + k * k)));
+                }
+            }
+        }
+        lattice_ = volume_ * sum;
+    }
+
+    /// The wall fraction of fluid particle a, from the neighbour lists of `search`.
+    double wallFraction(const particles::ParticleSet<Dim>& set,
+                        const particles::NeighbourSearch<Dim>& search, std::size_t a) const {
+        double sum = 0.0;
+        for (const auto b : search.neighbours(a)) {
+            if (set.kindOf(b) != particles::Kind::fluid) {
+                sum += W_.W(search.separation(set.position[a], set.position[b]).norm());
+            }
+        }
+        return volume_ * sum / lattice_;
+    }
+
+private:
+    Kernel W_;
+    double volume_;
+    double lattice_ = 1.0;
 };
 
-template <int Dim>
-AllowedBox<Dim> allowedBox(const particles::ParticleSet<Dim>& start, double supportRadius,
-                           const std::optional<particles::PeriodicDomain<Dim>>& domain) {
-    using Vec = Eigen::Matrix<double, Dim, 1>;
-    AllowedBox<Dim> box{Vec::Constant(std::numeric_limits<double>::max()),
-                        Vec::Constant(std::numeric_limits<double>::lowest())};
-    for (const auto& x : start.position) {
-        box.min = box.min.cwiseMin(x);
-        box.max = box.max.cwiseMax(x);
+/// What is wrong with fluid particle i, or nothing.
+template <int Dim, class Kernel>
+std::optional<std::string> whatIsWrong(const particles::ParticleSet<Dim>& set, double rho0,
+                                       const WallLeaks<Dim, Kernel>& leaks,
+                                       const particles::NeighbourSearch<Dim>& search,
+                                       std::size_t i) {
+    if (set.kindOf(i) != particles::Kind::fluid) {
+        return std::nullopt;
     }
-    const Vec margin = 0.5 * (box.max - box.min) + Vec::Constant(3.0 * supportRadius);
-    box.min -= margin;
-    box.max += margin;
-    if (domain) {
-        for (int k = 0; k < Dim; ++k) {
-            const double extra = domain->periodic[k] ? 1e300 : 3.0 * supportRadius;
-            box.min[k] = domain->min[k] - extra;
-            box.max[k] = domain->max[k] + extra;
-        }
+    if (!set.position[i].allFinite() || !set.velocity[i].allFinite() ||
+        !std::isfinite(set.density[i])) {
+        return "a value is not finite";
     }
-    return box;
+    const double error = std::abs(set.density[i] / rho0 - 1.0);
+    if (error > 1.0) {
+        return "density error " + core::formatNumber(100.0 * error) + " %";
+    }
+    if (const double f = leaks.wallFraction(set, search, i); f > leaks.limit) {
+        return "it is inside a wall (wall fraction " + core::formatNumber(f) + ", over " +
+               core::formatNumber(leaks.limit) + "): it leaked through the wall";
+    }
+    return std::nullopt;
 }
 
-template <int Dim>
+/// The first few bad fluid particles (whatIsWrong), or nothing when the state is sound.
+template <int Dim, class Kernel>
 std::optional<std::string> diagnoseFluid(const particles::ParticleSet<Dim>& set, double rho0,
-                                         const AllowedBox<Dim>& box) {
+                                         const WallLeaks<Dim, Kernel>& leaks,
+                                         const particles::NeighbourSearch<Dim>& search) {
+    std::size_t bad = 0;
+    const auto n = static_cast<std::ptrdiff_t>(set.size());
+#pragma omp parallel for schedule(static) reduction(+ : bad)
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        bad += whatIsWrong(set, rho0, leaks, search, static_cast<std::size_t>(i)) ? 1 : 0;
+    }
+    if (bad == 0) {
+        return std::nullopt;
+    }
     std::string found;
-    int bad = 0;
-    for (std::size_t i = 0; i < set.size() && bad < 3; ++i) {
-        if (set.kindOf(i) != particles::Kind::fluid) {
+    int named = 0;
+    for (std::size_t i = 0; i < set.size() && named < 3; ++i) {
+        const auto what = whatIsWrong(set, rho0, leaks, search, i);
+        if (!what) {
             continue;
         }
-        std::string what;
-        const auto& x = set.position[i];
-        if (!x.allFinite() || !set.velocity[i].allFinite() || !std::isfinite(set.density[i])) {
-            what = "a value is not finite";
-        } else if ((x.array() < box.min.array()).any() || (x.array() > box.max.array()).any()) {
-            what = "it left the domain";
-        } else if (std::abs(set.density[i] / rho0 - 1.0) > 1.0) {
-            what = "density error " +
-                   core::formatNumber(100.0 * std::abs(set.density[i] / rho0 - 1.0)) + " %";
-        }
-        if (what.empty()) {
-            continue;
-        }
-        ++bad;
+        ++named;
         std::string position;
         for (int k = 0; k < Dim; ++k) {
-            position += (k ? ", " : "") + core::formatNumber(x[k]);
+            position += (k ? ", " : "") + core::formatNumber(set.position[i][k]);
         }
         found += std::string(found.empty() ? "" : "; ") + "particle id " +
-                 std::to_string(set.id[i]) + " at (" + position + ") m: " + what;
-    }
-    if (found.empty()) {
-        return std::nullopt;
+                 std::to_string(set.id[i]) + " at (" + position + ") m: " + *what;
     }
     return found;
 }

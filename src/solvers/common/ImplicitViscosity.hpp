@@ -111,6 +111,12 @@ public:
             particles::applyOrder(change_, scratch_, order);
         }
     }
+    /// Keeps the warm start of the particles kept by set.keep(kept).
+    void keep(const std::vector<std::size_t>& kept) {
+        if (!change_.empty()) {
+            particles::applyOrder(change_, scratch_, kept);
+        }
+    }
     /// The viscous acceleration (v^{n+1} - v*) / dt of the last step, per particle (the warm
     /// start), for a restart that continues bit for bit.
     const std::vector<Vec>& lastChange() const { return change_; }

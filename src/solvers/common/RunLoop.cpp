@@ -50,6 +50,7 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
     double dtSum = 0.0;
     std::map<std::string, long> warnings; ///< StepWarning kind -> steps that had it
     constexpr long printedWarnings = 3;   ///< of each kind; the rest are counted
+    StepReport lastReport;                ///< the removals, for the end summary
 
     log << "Starting time loop at t = " << core::formatNumber(startTime)
         << " s to endTime = " << core::formatNumber(settings.endTime) << " s\n";
@@ -107,6 +108,8 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
         }
 
         const StepReport r = solver.report();
+        lastReport.removedParticles = r.removedParticles;
+        lastReport.removedMass = r.removedMass;
         for (const auto& w : r.warnings) {
             const long count = ++warnings[w.kind];
             if (count <= printedWarnings) {
@@ -159,6 +162,12 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
         << " fluid particle-steps/s\n";
     for (const auto& [kind, count] : warnings) {
         log << "Warning: " << kind << " in " << count << " of the " << steps << " steps\n";
+    }
+    if (lastReport.removedParticles > 0) {
+        log << "Removed " << lastReport.removedParticles
+            << " fluid particles since t = 0 for leaving the allowed region, mass "
+            << core::formatNumber(lastReport.removedMass) << " kg (2D: kg/m)"
+            << " (listed in postProcessing/removedParticles/)\n";
     }
     log.flush();
     std::signal(SIGINT, SIG_DFL);

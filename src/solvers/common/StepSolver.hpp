@@ -27,6 +27,8 @@ struct StepReport {
     double maxDensityError = 0.0;  ///< largest |rho / rho0 - 1| [-]
     std::string extra;             ///< solver-specific fields (iterations, ...)
     std::vector<StepWarning> warnings;
+    long removedParticles = 0; ///< fluid particles removed since t = 0 (Outflow.hpp)
+    double removedMass = 0.0;  ///< their mass [kg (2D: kg/m)]
 };
 
 /// One bound on the time step, for the log and checkCase: its name and value [s].

@@ -31,7 +31,9 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     , search_(W_.supportRadius(), solvers::periodicDomain<Dim>(data.sph),
               solvers::verletSkin<Dim>(data.sph, W_.supportRadius(), defaultSkin))
     , domain_(solvers::periodicDomain<Dim>(data.sph))
-    , allowed_(solvers::allowedBox(set_, W_.supportRadius(), domain_))
+    , outflow_(set_, data.start.time, data.start.extras, W_.supportRadius(), domain_,
+               data.restarted, data.checkOnly ? std::filesystem::path() : data.caseDir)
+    , leaks_(W_, data.particleSpacing)
     , viscosity_(solvers::createViscosity(data, W_))
     , gravity_(data.fluid.gravity.template head<Dim>())
     , rho0_(data.fluid.density)
@@ -66,6 +68,9 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
                                                   data.start.extras.regions);
     functions_ = solvers::createFunctionObjects(
         data, W_, domain_, [this](std::size_t i, std::size_t b) { return pairAcceleration(i, b); });
+    if (functions_) {
+        functions_->setRemovedMass(outflow_.totals().mass);
+    }
     if (functions_ && !data.restarted) {
         functions_->execute(time_, set_, true); // the start time's row
     }
@@ -197,6 +202,7 @@ void IisphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
         << models::withViscosity(viscosity_, [](const auto& v) { return v.describe(); }) << ", "
         << sph.viscosity.solution << ", time step " << core::formatNumber(courant_)
         << " h / max|v|, at most " << core::formatNumber(maxDeltaT_) << " s\n";
+    log << "  " << outflow_.describe() << "\n";
     if (data.restarted) {
         log << "  restarted from " << data.startFile.string()
             << " at t = " << core::formatNumber(time_) << " s\n";
@@ -244,9 +250,31 @@ void IisphSolver<Dim, Kernel>::advance(double dt, double newTime) {
     pressureSolve(dt);
     integration(dt);
     time_ = newTime;
+    removeEscapedParticles();
     if (functions_) {
         functions_->execute(time_, set_);
     }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::removeEscapedParticles() {
+    const auto kept = outflow_.remove(set_, time_);
+    if (!kept) {
+        return;
+    }
+    set_.keep(*kept);
+    if (implicitViscosity_) {
+        implicitViscosity_->keep(*kept);
+    }
+    fields_.resize(set_.size());
+    viscousVelocity_.resize(set_.size(), Vec::Zero());
+    fluidCount_ = solvers::fluidCount(set_);
+    if (functions_) {
+        functions_->setRemovedMass(outflow_.totals().mass);
+    }
+    // The lists of the leak check and of the next step are of the kept particles.
+    wroteState_ = true;
+    updateNeighbours();
 }
 
 template <int Dim, class Kernel>
@@ -402,6 +430,7 @@ solvers::StepReport IisphSolver<Dim, Kernel>::report() const {
         r.extra += extra;
         solvers::addViscousSolveWarning(lastViscousSolve_, r);
     }
+    solvers::addOutflow(outflow_, r);
     return r;
 }
 
@@ -410,14 +439,19 @@ void IisphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
     wroteState_ = true;
     io::writeTimeDirectory<Dim>(
         caseDir, time_, set_, dx_,
-        extras(implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{}));
+        extras(set_, implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{},
+               outflow_.totals()));
 }
 
 template <int Dim, class Kernel>
-io::Extras IisphSolver<Dim, Kernel>::extras(const std::vector<Vec>& change) const {
+io::Extras
+IisphSolver<Dim, Kernel>::extras(const particles::ParticleSet<Dim>& set,
+                                 const std::vector<Vec>& change,
+                                 const typename solvers::Outflow<Dim>::Totals& removed) const {
     io::Extras e;
     e.regions = regions_;
-    if (implicitViscosity_ && change.size() == set_.size()) {
+    outflow_.addTo(e, removed);
+    if (implicitViscosity_ && change.size() == set.size()) {
         e.arrays.push_back(solvers::ImplicitViscosity<Dim>::toExtraArray(change));
     }
     return e;
@@ -430,11 +464,13 @@ void IisphSolver<Dim, Kernel>::keepGoodState() {
     if (implicitViscosity_) {
         goodViscousChange_ = implicitViscosity_->lastChange();
     }
+    goodRemoved_ = outflow_.totals();
 }
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
-    io::writeTimeDirectory<Dim>(caseDir, goodTime_, goodSet_, dx_, extras(goodViscousChange_));
+    io::writeTimeDirectory<Dim>(caseDir, goodTime_, goodSet_, dx_,
+                                extras(goodSet_, goodViscousChange_, goodRemoved_));
 }
 
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,

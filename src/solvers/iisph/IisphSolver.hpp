@@ -31,6 +31,7 @@
 #include "solvers/common/CaseSetup.hpp"
 #include "solvers/common/Diagnostics.hpp"
 #include "solvers/common/ImplicitViscosity.hpp"
+#include "solvers/common/Outflow.hpp"
 #include "solvers/common/StepSolver.hpp"
 #include "solvers/iisph/IisphFields.hpp"
 #include "solvers/iisph/PairKernels.hpp"
@@ -63,7 +64,7 @@ public:
     void keepGoodState() override;
     void writeGoodState(const std::filesystem::path& caseDir) const override;
     std::optional<std::string> diagnoseBlowUp() const override {
-        return solvers::diagnoseFluid(set_, rho0_, allowed_);
+        return solvers::diagnoseFluid(set_, rho0_, leaks_, search_);
     }
 
     // For tests and benchmarks.
@@ -98,11 +99,13 @@ private:
     void pressureSolve(double dt);
     void integration(double dt); ///< with solveViscosity between the velocity and the drift
     void solveViscosity(double dt);
+    void removeEscapedParticles(); ///< those that left the allowed region (Outflow.hpp)
     /// Neighbour b's term in dv_i/dt (forces): pressure and viscous parts.
     typename postprocessing::Physics<Dim>::PairAcceleration pairAcceleration(std::size_t i,
                                                                              std::size_t b) const;
     /// What a time directory holds beside the contract: regions, the viscous warm start.
-    io::Extras extras(const std::vector<Vec>& change) const;
+    io::Extras extras(const particles::ParticleSet<Dim>& set, const std::vector<Vec>& change,
+                      const typename solvers::Outflow<Dim>::Totals& removed) const;
 
     /// sum of W over a full lattice of spacing dx around one site, itself included.
     double latticeKernelSum() const;
@@ -116,6 +119,7 @@ private:
     particles::ParticleSet<Dim> goodSet_;
     double goodTime_ = 0.0;
     std::vector<Vec> goodViscousChange_;
+    typename solvers::Outflow<Dim>::Totals goodRemoved_;
     std::unique_ptr<solvers::ImplicitViscosity<Dim>> implicitViscosity_; ///< when implicit
     typename solvers::ImplicitViscosity<Dim>::Result lastViscousSolve_;
 
@@ -123,7 +127,8 @@ private:
     particles::NeighbourSearch<Dim> search_;
     mutable bool wroteState_ = false; ///< write() was called: the next step lists again
     std::optional<particles::PeriodicDomain<Dim>> domain_;
-    solvers::AllowedBox<Dim> allowed_;
+    solvers::Outflow<Dim> outflow_; ///< the allowed region, what left it
+    solvers::WallLeaks<Dim, Kernel> leaks_;
     PressureSolveSettings pressureSettings_;
     double jacobiBound_ = 1.0; ///< 2 / mu_max of the lattice (doc/theory.md §10.3)
     /// auto relaxation: this fraction of jacobiBound_ (the highest mode damped by 0.7 a sweep)

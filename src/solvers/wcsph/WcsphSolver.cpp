@@ -41,7 +41,9 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , viscosity_(solvers::createViscosity(data, W_))
     , diffusionModel_(data.sph.densityDiffusion.model)
     , gravity_(data.fluid.gravity.template head<Dim>())
-    , allowed_(solvers::allowedBox(set_, W_.supportRadius(), domain_))
+    , outflow_(set_, data.start.time, data.start.extras, W_.supportRadius(), domain_,
+               data.restarted, data.checkOnly ? std::filesystem::path() : data.caseDir)
+    , leaks_(W_, data.particleSpacing)
     , dx_(data.particleSpacing)
     , h_(W_.h())
     , eta2_(data.sph.viscosity.minimumDistanceFactor * data.particleSpacing * data.particleSpacing)
@@ -75,6 +77,9 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     writeBanner(log, data);
     functions_ = solvers::createFunctionObjects(
         data, W_, domain_, [this](std::size_t a, std::size_t b) { return pairAcceleration(a, b); });
+    if (functions_) {
+        functions_->setRemovedMass(outflow_.totals().mass);
+    }
     if (functions_ && !data.restarted) {
         functions_->execute(time_, set_, true); // the start time's row
     }
@@ -115,12 +120,10 @@ void WcsphSolver<Dim, Kernel>::createWalls(const solvers::CaseData<Dim>& data) {
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::createArkode(const solvers::CaseData<Dim>& data) {
     const auto& in = data.sph.integrator;
-    const typename integration::ArkodeIntegrator<Dim>::Settings settings{
-        in.arkodeMethod, in.arkodeAdaptive, in.relativeTolerance, in.absoluteTolerance};
+    arkodeSettings_ = {in.arkodeMethod, in.arkodeAdaptive, in.relativeTolerance,
+                       in.absoluteTolerance};
     try {
-        arkode_ = std::make_unique<integration::ArkodeIntegrator<Dim>>(
-            settings, set_.size(),
-            [this](double t, auto& y, auto& rates) { stageRates(t, y, rates); });
+        createArkodeIntegrator();
     } catch (const std::invalid_argument& e) {
         const auto arkode = data.sph.section("integrator").subDictOrEmpty("arkode");
         const bool embedding = std::string(e.what()).find("embedded") != std::string::npos;
@@ -130,6 +133,13 @@ void WcsphSolver<Dim, Kernel>::createArkode(const solvers::CaseData<Dim>& data) 
     if (data.restarted && next != data.start.extras.fieldValues.end()) {
         arkodeNextStep_ = next->second;
     }
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::createArkodeIntegrator() {
+    arkode_ = std::make_unique<integration::ArkodeIntegrator<Dim>>(
+        arkodeSettings_, set_.size(),
+        [this](double t, auto& y, auto& rates) { stageRates(t, y, rates); });
 }
 
 template <int Dim, class Kernel>
@@ -217,6 +227,7 @@ void WcsphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
             << ")";
     }
     log << "\n";
+    log << "  " << outflow_.describe() << "\n";
     if (data.restarted) {
         log << "  restarted from " << data.startFile.string()
             << " at t = " << core::formatNumber(time_) << " s\n";
@@ -273,6 +284,7 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
     if (arkode_) {
         advanceArkode(dt, newTime);
+        removeEscapedParticles();
         if (functions_) {
             functions_->execute(time_, set_);
         }
@@ -302,6 +314,7 @@ void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
         shiftParticles(); // the lists of updateNeighbours still hold: no particle moved since
     }
     time_ = newTime;
+    removeEscapedParticles();
     if (functions_) {
         functions_->execute(time_, set_);
     }
@@ -321,6 +334,34 @@ void WcsphSolver<Dim, Kernel>::advanceArkode(double dt, double newTime) {
     }
     computeFluidPressure(); // of the step's final density (the stages left the last stage's)
     time_ = newTime;
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::removeEscapedParticles() {
+    const auto kept = outflow_.remove(set_, time_);
+    if (!kept) {
+        return;
+    }
+    set_.keep(*kept);
+    particles::applyOrder(acceleration_, scratchVec_, *kept);
+    particles::applyOrder(densityRate_, scratchDouble_, *kept);
+    if (implicitViscosity_) {
+        implicitViscosity_->keep(*kept);
+    }
+    const std::size_t n = set_.size();
+    viscousVelocity_.resize(n, Vec::Zero());
+    pOverRho2_.resize(n, 0.0);
+    tensileR_.resize(n, 0.0);
+    fluidCount_ = solvers::fluidCount(set_);
+    if (functions_) {
+        functions_->setRemovedMass(outflow_.totals().mass);
+    }
+    if (arkode_) {
+        createArkodeIntegrator();
+    }
+    // The lists of the next density update, and of the leak check, are of the kept particles.
+    wroteState_ = true;
+    updateNeighbours();
 }
 
 template <int Dim, class Kernel>
@@ -539,16 +580,18 @@ solvers::StepReport WcsphSolver<Dim, Kernel>::report() const {
                       arkodeStats_.steps, arkodeStats_.rejected, arkodeStats_.errorEstimate);
         r.extra += extra;
     }
+    solvers::addOutflow(outflow_, r);
     return r;
 }
 
 template <int Dim, class Kernel>
-io::Extras WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration,
-                                            const std::vector<double>& densityRate,
-                                            double maxViscousRate,
-                                            const std::vector<Vec>& viscousChange,
-                                            double arkodeNextStep) const {
+io::Extras
+WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration,
+                                 const std::vector<double>& densityRate, double maxViscousRate,
+                                 const std::vector<Vec>& viscousChange, double arkodeNextStep,
+                                 const typename Outflow::Totals& removed) const {
     io::Extras e;
+    outflow_.addTo(e, removed);
     io::ExtraArray a{"acceleration", 3, std::vector<double>(3 * acceleration.size(), 0.0)};
     for (std::size_t i = 0; i < acceleration.size(); ++i) {
         for (int k = 0; k < Dim; ++k) {
@@ -576,7 +619,7 @@ void WcsphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
         caseDir, time_, set_, dx_,
         extras(acceleration_, densityRate_, maxViscousRate_,
                implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{},
-               arkodeNextStep_));
+               arkodeNextStep_, outflow_.totals()));
 }
 
 template <int Dim, class Kernel>
@@ -590,13 +633,14 @@ void WcsphSolver<Dim, Kernel>::keepGoodState() {
         good_.viscousChange = implicitViscosity_->lastChange();
     }
     good_.arkodeNextStep = arkodeNextStep_;
+    good_.removed = outflow_.totals();
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
     io::writeTimeDirectory<Dim>(caseDir, good_.time, good_.set, dx_,
                                 extras(good_.acceleration, good_.densityRate, good_.maxViscousRate,
-                                       good_.viscousChange, good_.arkodeNextStep));
+                                       good_.viscousChange, good_.arkodeNextStep, good_.removed));
 }
 
 std::unique_ptr<solvers::StepSolver> createWcsphSolver(const fs::path& caseDir,

@@ -32,6 +32,7 @@
 #include "solvers/common/CaseSetup.hpp"
 #include "solvers/common/Diagnostics.hpp"
 #include "solvers/common/ImplicitViscosity.hpp"
+#include "solvers/common/Outflow.hpp"
 #include "solvers/common/StepSolver.hpp"
 
 #include <iosfwd>
@@ -59,7 +60,7 @@ public:
     void keepGoodState() override;
     void writeGoodState(const std::filesystem::path& caseDir) const override;
     std::optional<std::string> diagnoseBlowUp() const override {
-        return solvers::diagnoseFluid(set_, eos_.restDensity(), allowed_);
+        return solvers::diagnoseFluid(set_, eos_.restDensity(), leaks_, search_);
     }
 
     // For tests and benchmarks.
@@ -84,6 +85,7 @@ private:
     static void refuseCombinations(const io::SphDict& sph);
     void createWalls(const solvers::CaseData<Dim>& data);
     void createArkode(const solvers::CaseData<Dim>& data);
+    void createArkodeIntegrator(); ///< for the particles there are now
     void startAcceleration(const solvers::CaseData<Dim>& data);
     void writeBanner(std::ostream& log, const solvers::CaseData<Dim>& data) const;
     std::string latticeStability() const;
@@ -96,6 +98,7 @@ private:
     void updateWalls(double t, double dt);
     void computeAcceleration();
     void solveViscosity(double dt);
+    void removeEscapedParticles(); ///< those that left the allowed region (Outflow.hpp)
     /// Neighbour b's term in dv_a/dt as the last computeAcceleration had it (forces).
     typename postprocessing::Physics<Dim>::PairAcceleration pairAcceleration(std::size_t a,
                                                                              std::size_t b) const;
@@ -115,10 +118,12 @@ private:
         double maxViscousRate = 0.0;
         std::vector<Vec> viscousChange;
         double arkodeNextStep = 0.0;
+        typename solvers::Outflow<Dim>::Totals removed;
     };
+    using Outflow = solvers::Outflow<Dim>;
     io::Extras extras(const std::vector<Vec>& acceleration, const std::vector<double>& densityRate,
                       double maxViscousRate, const std::vector<Vec>& viscousChange,
-                      double arkodeNextStep) const;
+                      double arkodeNextStep, const typename Outflow::Totals& removed) const;
 
     particles::ParticleSet<Dim> set_;
     std::vector<Vec> acceleration_;    ///< dv/dt at the end of the last step [m/s^2]
@@ -141,6 +146,7 @@ private:
     std::unique_ptr<solvers::ImplicitViscosity<Dim>> implicitViscosity_; ///< when implicit
     typename solvers::ImplicitViscosity<Dim>::Result lastViscousSolve_;
     std::unique_ptr<integration::ArkodeIntegrator<Dim>> arkode_; ///< integrator arkode
+    typename integration::ArkodeIntegrator<Dim>::Settings arkodeSettings_;
     typename integration::ArkodeIntegrator<Dim>::Stats arkodeStats_;
     double arkodeNextStep_ = 0.0; ///< ARKODE's proposed step (adaptive), written for restarts
     bool mirroredWalls_ = false;  ///< Adami walls: no-slip by mirroring the fluid's velocity
@@ -149,7 +155,8 @@ private:
     models::ViscosityModel viscosity_; ///< viscosity.model with its own keys
     std::string diffusionModel_;
     Vec gravity_;
-    solvers::AllowedBox<Dim> allowed_;
+    solvers::Outflow<Dim> outflow_; ///< the allowed region, what left it
+    solvers::WallLeaks<Dim, Kernel> leaks_;
 
     double dx_;               ///< [m]
     double h_;                ///< [m]
