@@ -80,32 +80,44 @@ std::size_t fluidCount(const particles::ParticleSet<Dim>& set) {
     return count;
 }
 
-/// The leak check: a fluid particle a spacing or so behind a wall's surface has crossed it.
-/// Its wall fraction, dx^d sum_walls W(r_aw) over the same sum for a full lattice of spacing dx
-/// around it, is 0.5 on a flat wall's surface (the kernel's support half in the wall), 0.2 to
-/// 0.3 for a particle resting on it (dx / 2 off the surface), up to 0.65 in a right-angled
-/// corner, 0.7 to 0.8 on the first wall layer (dx / 2 into the wall) and 0.83 to 0.95 a spacing
-/// into it, for the catalogue's kernels with h / dx from 1.2 to 2; `limit` is 0.8. Walls thinner
-/// than the kernel support give less inside them: a leak through such a wall may pass unseen.
+/// The leak check: a fluid particle a spacing or more behind a wall's surface has crossed it.
+/// Its wall fraction is dx^d sum_walls W(r_aw) over dx^d sum W on a full lattice of spacing dx
+/// around it: 0.5 on a flat wall's surface (half the kernel's support in the wall), 0.2 to 0.3
+/// for a particle resting on it (dx / 2 off the surface), up to 0.65 in a right-angled corner
+/// and 0.7 to 0.8 on the first wall layer (dx / 2 in), where a hard impact can press a particle
+/// without a leak. The limit is the fraction one spacing behind the surface of a flat wall of
+/// three layers, worked out for the case's kernel and h / dx: 0.92 for Wendland C2 at h / dx
+/// 1.39, 0.91 for the cubic spline, 0.84 for the quintic spline (whose support of 3 h reaches
+/// past three layers), 0.81 for Wendland C2 at h / dx 2. Inside a wall of three layers or more
+/// the fraction is above it from a spacing deep to a spacing from the far side, so a particle
+/// that crosses such a wall is caught on its way; a thinner wall may let one pass unseen.
 template <int Dim, class Kernel>
 class WallLeaks {
 public:
-    static constexpr double limit = 0.8;
-
     WallLeaks(const Kernel& W, double dx)
         : W_(W)
         , volume_(std::pow(dx, Dim)) {
-        const int reach = static_cast<int>(std::ceil(W.supportRadius() / dx));
-        double sum = 0.0;
+        const int reach = static_cast<int>(std::ceil(W.supportRadius() / dx)) + 1;
+        double full = 0.0;
+        double behind = 0.0; // at (-dx, 0, 0), walls at x = -dx / 2, -3 dx / 2, -5 dx / 2
         for (int i = -reach; i <= reach; ++i) {
             for (int j = -reach; j <= reach; ++j) {
                 for (int k = Dim == 3 ? -reach : 0; k <= (Dim == 3 ? reach : 0); ++k) {
-                    sum += W.W(dx * std::sqrt(double(i * i + j * j + k * k)));
+                    const double lateral2 = double(j * j + k * k);
+                    full += W.W(dx * std::sqrt(double(i * i) + lateral2));
+                    if (i >= 0 && i < 3) {
+                        const double along = i - 0.5; // wall site -(i + 1/2) dx to the point
+                        behind += W.W(dx * std::sqrt(along * along + lateral2));
+                    }
                 }
             }
         }
-        lattice_ = volume_ * sum;
+        lattice_ = volume_ * full;
+        limit_ = behind / full;
     }
+
+    /// The wall fraction above which a fluid particle has leaked.
+    double limit() const { return limit_; }
 
     /// The wall fraction of fluid particle a, from the neighbour lists of `search`.
     double wallFraction(const particles::ParticleSet<Dim>& set,
@@ -123,6 +135,7 @@ private:
     Kernel W_;
     double volume_;
     double lattice_ = 1.0;
+    double limit_ = 1.0;
 };
 
 /// What is wrong with fluid particle i, or nothing.
@@ -142,9 +155,10 @@ std::optional<std::string> whatIsWrong(const particles::ParticleSet<Dim>& set, d
     if (error > 1.0) {
         return "density error " + core::formatNumber(100.0 * error) + " %";
     }
-    if (const double f = leaks.wallFraction(set, search, i); f > leaks.limit) {
+    if (const double f = leaks.wallFraction(set, search, i); f > leaks.limit()) {
         return "it is inside a wall (wall fraction " + core::formatNumber(f) + ", over " +
-               core::formatNumber(leaks.limit) + "): it leaked through the wall";
+               core::formatNumber(leaks.limit()) +
+               ", a spacing behind the surface): it leaked through the wall";
     }
     return std::nullopt;
 }

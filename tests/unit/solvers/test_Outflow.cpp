@@ -177,15 +177,19 @@ TEST(WallLeaks, TheWallFractionIsAHalfOnTheSurfaceAndGrowsIntoTheWall) {
     const double resting = fractionAt(Vec2(0.0, 0.5 * dx));
     const double surface = fractionAt(Vec2(0.0, 0.0));
     const double firstLayer = fractionAt(Vec2(0.0, -0.5 * dx));
-    const double deeper = fractionAt(Vec2(0.0, -1.0 * dx), 4);
-    constexpr double limit = solvers::WallLeaks<2, kernels::WendlandC2<2>>::limit;
+    const double spacingIn = fractionAt(Vec2(0.0, -1.0 * dx));
+    const double deeper = fractionAt(Vec2(0.0, -1.2 * dx), 4);
+    const kernels::WendlandC2<2> W(1.3 * dx);
+    const double limit = solvers::WallLeaks<2, kernels::WendlandC2<2>>(W, dx).limit();
     EXPECT_GT(resting, 0.15);
     EXPECT_LT(resting, 0.35);
     EXPECT_NEAR(surface, 0.5, 0.03);
-    EXPECT_LT(firstLayer, limit);
-    EXPECT_GT(deeper, limit);
     EXPECT_LT(resting, surface);
     EXPECT_LT(surface, firstLayer);
+    EXPECT_LT(firstLayer, limit);        // pressed onto the first layer: not yet a leak
+    EXPECT_NEAR(spacingIn, limit, 1e-3); // the limit is the fraction a spacing in
+    EXPECT_GT(deeper, limit);
+    EXPECT_NEAR(limit, 0.932, 0.001); // Wendland C2 at h / dx 1.3, in 2D
 }
 
 TEST(WallLeaks, AParticleInsideAWallIsABlowUpAndOneRestingOnItIsNot) {
