@@ -50,6 +50,13 @@ def time_directories(case):
     return sorted(found)
 
 
+def pvd_files(path):
+    """The particle files a .pvd lists (its part 0 at each time), in its order."""
+    import xml.etree.ElementTree as ElementTree
+    root = ElementTree.parse(path).getroot()
+    return [d.get("file") for d in root.iter("DataSet") if d.get("part", "0") == "0"]
+
+
 def times(case, start=-np.inf, end=np.inf):
     """Yields (time, particles) for every time directory with start <= time <= end."""
     for t, name in time_directories(case):

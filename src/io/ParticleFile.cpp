@@ -3,6 +3,7 @@
 
 #include "core/InputError.hpp"
 #include "core/Memory.hpp"
+#include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Version.hpp"
 
@@ -10,6 +11,7 @@
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkLogger.h>
@@ -209,6 +211,24 @@ void addFieldValue(vtkFieldData* fd, const char* name, double value) {
 
 } // namespace
 
+namespace {
+
+/// Whether `file` ends with "</VTKFile>" and a newline, as a whole VTK XML file does.
+bool endsWithClosingTag(const std::filesystem::path& file) {
+    std::ifstream in(file, std::ios::binary | std::ios::ate);
+    const std::string tag = "</VTKFile>\n";
+    const auto size = static_cast<std::streamoff>(in.tellg());
+    if (!in || size < static_cast<std::streamoff>(tag.size())) {
+        return false;
+    }
+    in.seekg(size - static_cast<std::streamoff>(tag.size()));
+    std::string tail(tag.size(), '\0');
+    in.read(tail.data(), static_cast<std::streamsize>(tail.size()));
+    return in && tail == tag;
+}
+
+} // namespace
+
 template <int Dim>
 void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
                        double time, double particleSpacing, const Extras& extras) {
@@ -289,9 +309,15 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     writer->EncodeAppendedDataOff();
     writer->SetCompressorTypeToZLib();
     writer->SetHeaderTypeToUInt64();
-    if (writer->Write() != 1 || !messages.text().empty()) {
-        throw std::runtime_error("cannot write " + file.string() + ": " +
-                                 firstLine(messages.text()));
+    // VTK does not notice every failed write (a file size limit cut its appended data short and
+    // Write() still returned 1): the file must end with the closing tag it writes last.
+    if (writer->Write() != 1 || !messages.text().empty() || !endsWithClosingTag(file)) {
+        const bool full =
+            writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError || messages.text().empty();
+        throw core::OutputError(
+            "cannot write " + file.string() + ": " +
+            (full ? std::string("the disk is full or a file size limit was reached")
+                  : firstLine(messages.text())));
     }
 }
 

@@ -2,6 +2,7 @@
 #include "TimeDirectories.hpp"
 
 #include "core/InputError.hpp"
+#include "core/OutputError.hpp"
 #include "core/Time.hpp"
 
 #include <vtkIndent.h>
@@ -11,11 +12,17 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUtilities.h>
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
+#include <system_error>
 
 namespace sluice::io {
 
@@ -32,19 +39,66 @@ fs::path pvdPath(const fs::path& caseDir) {
 }
 
 namespace {
+
 std::string uniqueSuffix() {
     return ".tmp-" + std::to_string(::getpid());
 }
+
+/// Puts the complete directory `staging` in the place of the existing `target` and removes the
+/// old one. Where the file system can (Linux renameat2 RENAME_EXCHANGE) the two swap in one
+/// step, so a kill at any moment leaves a complete directory under the target's name; where it
+/// cannot, the old directory is moved aside first and a kill between the two renames leaves
+/// the time missing (its hidden .old copy complete).
+void replaceDirectory(const fs::path& staging, const fs::path& target, const fs::path& retired) {
+    if (::renameat2(AT_FDCWD, staging.c_str(), AT_FDCWD, target.c_str(), RENAME_EXCHANGE) == 0) {
+        fs::remove_all(staging); // the old directory, now under the staging name
+        return;
+    }
+    if (errno != EINVAL && errno != ENOSYS && errno != ENOTSUP) {
+        throw fs::filesystem_error("cannot exchange directories", staging, target,
+                                   std::error_code(errno, std::generic_category()));
+    }
+    fs::remove_all(retired);
+    fs::rename(target, retired);
+    fs::rename(staging, target);
+    fs::remove_all(retired);
+}
+
+/// Writes the .pvd of the time directories present and of `adding` (about to appear) to a
+/// staging file beside it, and returns that file: a rename makes it the case's .pvd.
+fs::path stagePvd(const fs::path& caseDir, const std::optional<std::string>& adding);
+
 } // namespace
 
+void removeStaleStaging(const fs::path& caseDir) {
+    if (!fs::is_directory(caseDir)) {
+        return;
+    }
+    const std::string pvdStaging = pvdPath(caseDir).filename().string() + ".tmp-";
+    std::vector<fs::path> stale;
+    for (const auto& entry : fs::directory_iterator(caseDir)) {
+        const std::string name = entry.path().filename().string();
+        const bool timeStaging = name.size() > 1 && name[0] == '.' &&
+                                 name.find(".tmp-") != std::string::npos &&
+                                 std::isdigit(static_cast<unsigned char>(name[1]));
+        if (timeStaging || name.rfind(pvdStaging, 0) == 0) {
+            stale.push_back(entry.path());
+        }
+    }
+    for (const auto& path : stale) {
+        fs::remove_all(path);
+    }
+}
+
+namespace {
+
 template <int Dim>
-fs::path writeTimeDirectory(const fs::path& caseDir, double time,
-                            const particles::ParticleSet<Dim>& set, double particleSpacing,
-                            const Extras& extras) {
+fs::path writeTimeDirectoryOrThrow(const fs::path& caseDir, double time,
+                                   const particles::ParticleSet<Dim>& set, double particleSpacing,
+                                   const Extras& extras) {
     const std::string name = core::timeName(time);
     const fs::path target = caseDir / name;
     const fs::path staging = caseDir / ("." + name + uniqueSuffix());
-    const fs::path retired = caseDir / ("." + name + ".old" + uniqueSuffix());
     fs::remove_all(staging);
     fs::create_directories(staging);
     try {
@@ -53,19 +107,48 @@ fs::path writeTimeDirectory(const fs::path& caseDir, double time,
         fs::remove_all(staging);
         throw;
     }
+    // The .pvd that lists the new directory is written before the directory appears, so that
+    // the two renames below follow each other: a kill between them leaves the new directory
+    // complete and not yet listed, and the next start of a solver lists it (writePvd).
+    fs::path pvd;
+    try {
+        pvd = stagePvd(caseDir, name);
+    } catch (...) {
+        fs::remove_all(staging);
+        throw;
+    }
     if (fs::exists(target)) {
-        fs::remove_all(retired);
-        fs::rename(target, retired);
-        fs::rename(staging, target);
-        fs::remove_all(retired);
+        replaceDirectory(staging, target, caseDir / ("." + name + ".old" + uniqueSuffix()));
     } else {
         fs::rename(staging, target);
     }
-    writePvd(caseDir);
+    fs::rename(pvd, pvdPath(caseDir));
     return target;
 }
 
+} // namespace
+
+template <int Dim>
+fs::path writeTimeDirectory(const fs::path& caseDir, double time,
+                            const particles::ParticleSet<Dim>& set, double particleSpacing,
+                            const Extras& extras) {
+    try {
+        return writeTimeDirectoryOrThrow<Dim>(caseDir, time, set, particleSpacing, extras);
+    } catch (const fs::filesystem_error& e) {
+        // A directory that cannot be made or renamed: ENOSPC, EDQUOT, EROFS, ...
+        throw core::OutputError("cannot write the time directory " +
+                                (caseDir / core::timeName(time)).string() + ": " +
+                                e.code().message());
+    }
+}
+
 void writePvd(const fs::path& caseDir) {
+    fs::rename(stagePvd(caseDir, std::nullopt), pvdPath(caseDir));
+}
+
+namespace {
+
+fs::path stagePvd(const fs::path& caseDir, const std::optional<std::string>& adding) {
     vtkNew<vtkXMLDataElement> root;
     root->SetName("VTKFile");
     root->SetAttribute("type", "Collection");
@@ -83,13 +166,23 @@ void writePvd(const fs::path& caseDir) {
         }
         std::sort(surfaces.begin(), surfaces.end());
     }
+    std::vector<std::pair<double, std::string>> times;
     for (const auto& t : core::timeDirectories(caseDir)) {
-        std::vector<std::string> parts{t.name + "/particles.vtp"};
+        if (!adding || t.name != *adding) {
+            times.emplace_back(t.value, t.name);
+        }
+    }
+    if (adding) {
+        times.emplace_back(std::stod(*adding), *adding);
+        std::sort(times.begin(), times.end());
+    }
+    for (const auto& [time, timeName] : times) {
+        std::vector<std::string> parts{timeName + "/particles.vtp"};
         parts.insert(parts.end(), surfaces.begin(), surfaces.end());
         for (std::size_t part = 0; part < parts.size(); ++part) {
             vtkNew<vtkXMLDataElement> dataset;
             dataset->SetName("DataSet");
-            dataset->SetAttribute("timestep", t.name.c_str());
+            dataset->SetAttribute("timestep", timeName.c_str());
             dataset->SetAttribute("group", "");
             dataset->SetAttribute("part", std::to_string(part).c_str());
             dataset->SetAttribute("file", parts[part].c_str());
@@ -98,20 +191,22 @@ void writePvd(const fs::path& caseDir) {
     }
     root->AddNestedElement(collection);
 
-    const fs::path target = pvdPath(caseDir);
-    const fs::path staging = target.string() + uniqueSuffix();
-    {
-        std::ofstream out(staging);
-        out << "<?xml version=\"1.0\"?>\n";
-        vtkIndent indent;
-        vtkXMLUtilities::FlattenElement(root, out, &indent, 0);
-        out << '\n';
-        if (!out) {
-            throw std::runtime_error("cannot write " + staging.string());
-        }
+    const fs::path staging = pvdPath(caseDir).string() + uniqueSuffix();
+    std::ofstream out(staging);
+    out << "<?xml version=\"1.0\"?>\n";
+    vtkIndent indent;
+    vtkXMLUtilities::FlattenElement(root, out, &indent, 0);
+    out << '\n';
+    out.close();
+    if (!out) {
+        fs::remove(staging);
+        throw core::OutputError("cannot write " + staging.string() +
+                                ": the disk is full or a file size limit was reached");
     }
-    fs::rename(staging, target);
+    return staging;
 }
+
+} // namespace
 
 fs::path geometryDir(const fs::path& caseDir) {
     return caseDir / "postProcessing" / "geometry";

@@ -35,6 +35,10 @@ std::filesystem::path writeTimeDirectory(const std::filesystem::path& caseDir, d
 /// part 0, and each surface of geometryDir (in name order) as parts 1, 2, ... at every time.
 void writePvd(const std::filesystem::path& caseDir);
 
+/// Removes what a killed writer left: hidden staging directories of time directories
+/// (.<time>.tmp-<pid>) and staging copies of the .pvd. A solver does this when it starts.
+void removeStaleStaging(const std::filesystem::path& caseDir);
+
 /// <caseDir>/postProcessing/geometry: the surfaces particleGen placed.
 std::filesystem::path geometryDir(const std::filesystem::path& caseDir);
 

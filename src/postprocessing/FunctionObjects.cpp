@@ -2,6 +2,7 @@
 #include "FunctionObjects.hpp"
 
 #include "core/InputError.hpp"
+#include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
 #include "postprocessing/FunctionObjectTypes.hpp"
@@ -30,7 +31,8 @@ std::optional<double> rowTime(const std::string& line) {
     return std::stod(line);
 }
 
-/// Removes the rows after `time` from a .dat file (atomically: a copy renamed over it).
+/// Removes the rows after `time` from a .dat file (atomically: a copy renamed over it), and a
+/// last row without its newline (a run killed while writing it).
 void trimAfter(const fs::path& file, double time) {
     std::ifstream in(file);
     const fs::path tmp = file.string() + ".tmp";
@@ -38,6 +40,9 @@ void trimAfter(const fs::path& file, double time) {
     std::string line;
     const double tolerance = 1e-12 * std::max(1.0, std::abs(time));
     while (std::getline(in, line)) {
+        if (in.eof()) {
+            break; // no newline: the row was cut short
+        }
         const auto t = rowTime(line);
         if (!t || *t <= time + tolerance) {
             out << line << "\n";
@@ -121,13 +126,23 @@ void FunctionObjects<Dim>::open(const fs::path& caseDir, double startTime, bool 
                 f << " " << c;
             }
             f << "\n";
+            e.paths.push_back(out / (q.name + ".dat"));
             e.files.push_back(std::move(f));
+            failIfNotWritten(e, e.files.size() - 1);
         }
     }
 }
 
 template <int Dim>
 FunctionObjects<Dim>::~FunctionObjects() = default;
+
+template <int Dim>
+void FunctionObjects<Dim>::failIfNotWritten(const Entry& e, std::size_t q) {
+    if (!e.files[q]) {
+        throw core::OutputError("cannot write " + e.paths[q].string() +
+                                ": the disk is full or a file size limit was reached");
+    }
+}
 
 template <int Dim>
 void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& set, bool force) {
@@ -153,6 +168,7 @@ void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& 
             }
             e.files[q] << line << "\n";
             e.files[q].flush();
+            failIfNotWritten(e, q);
         }
     }
 }

@@ -62,7 +62,10 @@ private:
         double interval = 0.0; ///< 0: every step
         long lastIndex = 0;    ///< floor(t / interval) of the last evaluation
         std::vector<std::ofstream> files;
+        std::vector<std::filesystem::path> paths; ///< of files, for messages
     };
+    /// Throws core::OutputError when e's file q has failed (a full disk).
+    static void failIfNotWritten(const Entry& e, std::size_t q);
     std::vector<Entry> entries_;
     Physics<Dim> physics_;
     particles::NeighbourSearch<Dim> search_;

@@ -16,9 +16,11 @@ add_test(NAME case.licenceAndVersion
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/licenceAndVersion/run.sh)
 add_test(NAME case.geometryTutorials COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/geometry/run.sh)
 add_test(NAME case.splashIsRemovedNotABlowUp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outflow/run.sh)
+add_test(NAME case.killsAndFullDisksLoseNothing
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/killSafety/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
                      case.checkCase case.runWarnings case.licenceAndVersion case.geometryTutorials
-                     case.splashIsRemovedNotABlowUp
+                     case.splashIsRemovedNotABlowUp case.killsAndFullDisksLoseNothing
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)

@@ -19,6 +19,7 @@
 // removedParticles.dat gets a row with the time, id, position, velocity and mass. A particle that
 // crosses a wall is not an outflow: Diagnostics.hpp's leak check stops the run.
 
+#include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
 #include "io/ParticleFile.hpp"
@@ -243,6 +244,12 @@ private:
         }
         file_ << " " << core::formatNumber(set.mass[i]) << "\n";
         file_.flush();
+        if (!file_) {
+            throw core::OutputError(
+                "cannot write " +
+                (dir_ / core::timeName(startTime_) / "removedParticles.dat").string() +
+                ": the disk is full or a file size limit was reached");
+        }
     }
 
     static std::string point(const Vec& x) {

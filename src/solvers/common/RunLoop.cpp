@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "RunLoop.hpp"
 
+#include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
 
@@ -33,12 +34,10 @@ using Clock = std::chrono::steady_clock;
 
 } // namespace
 
-int runTimeLoop(StepSolver& solver, const RunSettings& settings,
-                const std::filesystem::path& caseDir, std::ostream& log) {
-    pendingSignal = 0;
-    std::signal(SIGINT, onSignal);
-    std::signal(SIGTERM, onSignal);
+namespace {
 
+int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesystem::path& caseDir,
+             std::ostream& log) {
     const core::WriteSchedule schedule(0.0, settings.endTime, settings.writeInterval);
     const double startTime = solver.time();
     const auto wallStart = Clock::now();
@@ -86,6 +85,8 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
         try {
             solver.advance(dt, newTime);
             bad = solver.diagnoseBlowUp();
+        } catch (const core::OutputError&) {
+            throw; // a function object's file could not be written: not a blow-up
         } catch (const std::runtime_error& e) {
             // A step that cannot go on (a position that is not finite reaching the neighbour
             // search, a particle far out of the domain) is a blow-up too: the last good state
@@ -170,9 +171,38 @@ int runTimeLoop(StepSolver& solver, const RunSettings& settings,
             << " (listed in postProcessing/removedParticles/)\n";
     }
     log.flush();
+    return 0;
+}
+
+} // namespace
+
+int runTimeLoop(StepSolver& solver, const RunSettings& settings,
+                const std::filesystem::path& caseDir, std::ostream& log) {
+    pendingSignal = 0;
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    // A file size limit (ulimit -f) then fails the write instead of killing the process, so
+    // that it ends as a full disk does.
+    std::signal(SIGXFSZ, SIG_IGN);
+    int status = 0;
+    try {
+        status = timeLoop(solver, settings, caseDir, log);
+    } catch (const core::OutputError& e) {
+        log.flush();
+        const auto latest = core::latestTime(caseDir);
+        std::cerr << "Error: t = " << core::formatNumber(solver.time()) << " s: " << e.what()
+                  << ".\nThe run stopped; nothing complete was overwritten. "
+                  << (latest ? "The last complete time directory is " +
+                                   (caseDir / latest->name).string() +
+                                   "/ (startFrom: latestTime continues from it)."
+                             : std::string("No time directory was written."))
+                  << "\n";
+        status = 3;
+    }
+    // SIGXFSZ stays ignored: the files closed at exit would meet the same limit.
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
-    return 0;
+    return status;
 }
 
 } // namespace sluice::solvers

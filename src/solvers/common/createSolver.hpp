@@ -4,6 +4,7 @@
 // dimension and the kernel of its system/sphDict, so that every pair loop is compiled for them.
 // Each solver's create function (createWcsphSolver, createIisphSolver) is this with its class.
 
+#include "io/TimeDirectories.hpp"
 #include "kernels/Kernels.hpp"
 #include "solvers/common/CaseSetup.hpp"
 #include "solvers/common/StepSolver.hpp"
@@ -32,6 +33,13 @@ std::unique_ptr<StepSolver> createSolver(const std::filesystem::path& caseDir,
     const auto withDimension = [&]<int Dim>() {
         auto data = loadCase<Dim>(caseDir, sph);
         data.checkOnly = checkOnly;
+        if (!checkOnly) {
+            // What a killed run left: its staging copies go, and the .pvd lists exactly the
+            // time directories there are (a kill between a directory's rename and the .pvd's
+            // left the newest one unlisted).
+            io::removeStaleStaging(caseDir);
+            io::writePvd(caseDir);
+        }
         return createSolver<Solver, Dim>(std::move(data), log);
     };
     return sph.dimensions == 2 ? withDimension.template operator()<2>()

@@ -240,6 +240,40 @@ TEST(TimeDirectories, AFailedWriteLeavesNoTimeDirectory) {
     fs::remove_all(caseDir);
 }
 
+TEST(TimeDirectories, ARewriteReplacesTheDirectoryWholeAndLeavesNothingBehind) {
+    const auto caseDir = scratch("rewrite");
+    particles::ParticleSet<2> set = randomSet<2>(5);
+    io::writeTimeDirectory<2>(caseDir, 0.5, set, 0.01);
+    set.position[0].x() = 42.0;
+    io::writeTimeDirectory<2>(caseDir, 0.5, set, 0.01); // the same time again
+    EXPECT_EQ(io::readParticleFile<2>(caseDir / "0.5" / "particles.vtp").particles.position[0].x(),
+              42.0);
+    for (const auto& entry : fs::directory_iterator(caseDir)) {
+        EXPECT_NE(entry.path().filename().string()[0], '.') << entry.path();
+    }
+    const auto pvd = io::readPvd(io::pvdPath(caseDir));
+    ASSERT_EQ(pvd.size(), 1u);
+    fs::remove_all(caseDir);
+}
+
+TEST(TimeDirectories, WhatAKilledWriterLeftIsRemovedAndTheDirectoriesKept) {
+    const auto caseDir = scratch("killed");
+    const particles::ParticleSet<2> set = randomSet<2>(5);
+    io::writeTimeDirectory<2>(caseDir, 0.5, set, 0.01);
+    fs::create_directories(caseDir / ".0.6.tmp-123");     // a staging copy
+    fs::create_directories(caseDir / ".0.5.old.tmp-123"); // a retired one
+    std::ofstream(caseDir / (io::caseName(caseDir) + ".pvd.tmp-123")) << "<?xml";
+    fs::create_directories(caseDir / ".git"); // not ours
+    io::removeStaleStaging(caseDir);
+    EXPECT_FALSE(fs::exists(caseDir / ".0.6.tmp-123"));
+    EXPECT_FALSE(fs::exists(caseDir / ".0.5.old.tmp-123"));
+    EXPECT_FALSE(fs::exists(caseDir / (io::caseName(caseDir) + ".pvd.tmp-123")));
+    EXPECT_TRUE(fs::exists(caseDir / ".git"));
+    EXPECT_TRUE(fs::exists(caseDir / "0.5" / "particles.vtp"));
+    EXPECT_TRUE(fs::exists(io::pvdPath(caseDir)));
+    fs::remove_all(caseDir);
+}
+
 // A fuzzParticleFile finding (fuzz/README.md): a particles.vtp whose appended data's block
 // header claims a last block of about 10^18 bytes. VTK allocated for the claim; the
 // std::bad_alloc it threw went up to the application as "Error: std::bad_alloc", naming no file

@@ -13,6 +13,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 using namespace sluice;
 using namespace sluice::postprocessing;
@@ -118,4 +121,31 @@ TEST(WallPressure, ANormalThatIsNotAUnitVectorIsAWarning) {
     evaluate<WallPressure<2>>(
         "type: wallPressure\npoints: [[0.1, 0.05]]\nnormal: [0, 1]\nradius: 0.01\n", set);
     EXPECT_EQ(testing::internal::GetCapturedStderr(), "");
+}
+
+TEST(FunctionObjectOutput, ARestartDropsLaterRowsAndARowAKillCutShort) {
+    namespace fs = std::filesystem;
+    const fs::path dir = fs::temp_directory_path() / "sluiceClearLaterOutput" / "run";
+    fs::remove_all(dir.parent_path());
+    fs::create_directories(dir / "0");
+    fs::create_directories(dir / "0.5");
+    std::ofstream(dir / "0" / "summary.dat") << "# Time mass\n0.1 1\n0.2 1\n0.3 1\n0.4 1";
+    std::ofstream(dir / "0.5" / "summary.dat") << "# Time mass\n0.6 1\n";
+    clearLaterOutput(dir, 0.35, true);     // a restart from 0.35
+    EXPECT_FALSE(fs::exists(dir / "0.5")); // a start-time directory from 0.35 on
+    std::ifstream in(dir / "0" / "summary.dat");
+    const std::string kept((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(kept, "# Time mass\n0.1 1\n0.2 1\n0.3 1\n");
+
+    // The same file cut short inside a row before the restart time: that row goes too.
+    std::ofstream(dir / "0" / "summary.dat") << "# Time mass\n0.1 1\n0.2 1\n0.3";
+    clearLaterOutput(dir, 0.35, true);
+    std::ifstream again(dir / "0" / "summary.dat");
+    const std::string trimmed((std::istreambuf_iterator<char>(again)),
+                              std::istreambuf_iterator<char>());
+    EXPECT_EQ(trimmed, "# Time mass\n0.1 1\n0.2 1\n");
+
+    clearLaterOutput(dir, 0.0, false); // a fresh run
+    EXPECT_FALSE(fs::exists(dir));
+    fs::remove_all(dir.parent_path());
 }
