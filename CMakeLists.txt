@@ -10,6 +10,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(SLUICE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SLUICE_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(SLUICE_BUILD_VALIDATION "Build the validation tests (with SLUICE_BUILD_TESTS)" ON)
 option(SLUICE_NATIVE "Tune for this CPU (-march=native); for benchmarks only" OFF)
 option(SLUICE_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
 

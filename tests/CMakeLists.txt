@@ -1,4 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 add_subdirectory(unit)
 add_subdirectory(cases)
-add_subdirectory(validation)
+if(SLUICE_BUILD_VALIDATION)
+    add_subdirectory(validation)
+endif()
