@@ -16,8 +16,8 @@
 #    particles.vtp after it wrote a few time directories ends with exit 3 and a message that
 #    names the file and the last complete time directory, which is intact (VTK's writer
 #    returned success on the file it cut short; ParticleFile.cpp checks its closing tag); with
-#    the limit below the size its summary.dat has reached, the same for the function object's
-#    file. Either run then continues once the limit is lifted.
+#    the limit at two particles.vtp, the same for the function object's summary.dat, which
+#    grows past it. Either run then continues once the limit is lifted.
 set -uo pipefail
 here="$(cd "$(dirname "$(readlink -f "$0")")" && pwd)"
 base="$here/../brokenInputs/base"
@@ -115,7 +115,9 @@ for what in particles summary; do
         limit=$(( $(stat -c %s "$d/0.015/particles.vtp") / 2 ))
         expected="particles.vtp: the disk is full or a file size limit was reached"
     else
-        limit=$(( $(stat -c %s "$d/postProcessing/run/0/summary.dat") - 1 )) # its next row fails
+        # Room for two particles.vtp, so that summary.dat, which grows by a row a step, is the
+        # file that meets the limit (a limit under a particles.vtp raced with the next write).
+        limit=$(( $(stat -c %s "$d/0.015/particles.vtp") * 2 ))
         expected="summary.dat: the disk is full or a file size limit was reached"
     fi
     prlimit --pid "$pid" --fsize="$limit"
