@@ -22,6 +22,7 @@ configure_file(Version.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp @ONLY)
 
 add_library(sluice_core
     Application.cpp
+    Clock.cpp
     Dictionary.cpp
     InputError.cpp
     Log.cpp
@@ -32,5 +33,5 @@ add_library(sluice_core
 )
 add_library(sluice::core ALIAS sluice_core)
 target_include_directories(sluice_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(sluice_core PUBLIC yaml-cpp Eigen3::Eigen)
+target_link_libraries(sluice_core PUBLIC yaml-cpp Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 sluice_set_warnings(sluice_core)

@@ -189,8 +189,8 @@ SphDict readSphDict(const std::filesystem::path& file) {
     }
 
     const auto time = dict.subDict("time");
-    time.warnUnknownKeys(
-        {"startFrom", "endTime", "writeInterval", "courantNumber", "maxDeltaT", "fixedDeltaT"});
+    time.warnUnknownKeys({"startFrom", "endTime", "writeInterval", "courantNumber", "maxDeltaT",
+                          "fixedDeltaT", "logInterval"});
     auto& t = s.time;
     t.startFrom = time.getChoiceOr("startFrom", {"startTime", "latestTime"}, t.startFrom);
     t.endTime = time.get<double>("endTime", core::positive<double>());
@@ -199,6 +199,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
     t.courantNumber =
         time.getOr<double>("courantNumber", t.courantNumber, core::inHalfOpenRange(0.0, 1.0));
     t.maxDeltaT = time.getOr<double>("maxDeltaT", t.maxDeltaT, core::positive<double>());
+    t.logInterval = time.getOr<int>("logInterval", t.logInterval, core::positive<int>());
     if (time.has("fixedDeltaT") && time.get<std::string>("fixedDeltaT") != "none") {
         t.fixedDeltaT = time.get<double>(
             "fixedDeltaT", {[](const double& x) { return x > 0.0; }, "a positive number or none"});

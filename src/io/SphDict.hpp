@@ -100,6 +100,7 @@ struct SphDict {
         double courantNumber = 0.25;
         double maxDeltaT = 1.0e-3;         ///< [s]
         std::optional<double> fixedDeltaT; ///< [s]
+        int logInterval = 1;               ///< the log shows every Nth step (and the last)
     } time;
 
     struct Integrator {

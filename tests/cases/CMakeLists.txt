@@ -18,9 +18,11 @@ add_test(NAME case.geometryTutorials COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ge
 add_test(NAME case.splashIsRemovedNotABlowUp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/outflow/run.sh)
 add_test(NAME case.killsAndFullDisksLoseNothing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/killSafety/run.sh)
+add_test(NAME case.logReadsAsOpenFoams COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/log/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
                      case.checkCase case.runWarnings case.licenceAndVersion case.geometryTutorials
                      case.splashIsRemovedNotABlowUp case.killsAndFullDisksLoseNothing
+                     case.logReadsAsOpenFoams
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)

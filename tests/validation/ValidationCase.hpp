@@ -129,7 +129,7 @@ int run(solvers::StepSolver& solver, double endTime, double sampleInterval, std:
     solvers::RunSettings s;
     s.endTime = endTime;
     s.writeInterval = sampleInterval;
-    s.logEveryStep = false;
+    s.logInterval = 0;
     s.progressInterval = 1e9;
     s.writeTimeDirectories = false;
     s.observer = observe;

@@ -29,11 +29,12 @@ StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0,
                        DensityError measure = DensityError::absolute) {
     StepReport r;
     double sum = 0.0;
+    double speedSum = 0.0;
     double maxSpeed2 = 0.0;
     double maxError = 0.0;
     std::size_t count = 0;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
-#pragma omp parallel for schedule(static) reduction(+ : sum, count) reduction(max : maxSpeed2, maxError)
+#pragma omp parallel for schedule(static) reduction(+ : sum, speedSum, count) reduction(max : maxSpeed2, maxError)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (set.kindOf(i) != particles::Kind::fluid) {
             continue;
@@ -43,9 +44,12 @@ StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0,
         sum += e;
         ++count;
         maxError = std::max(maxError, e);
-        maxSpeed2 = std::max(maxSpeed2, set.velocity[i].squaredNorm());
+        const double speed2 = set.velocity[i].squaredNorm();
+        speedSum += std::sqrt(speed2);
+        maxSpeed2 = std::max(maxSpeed2, speed2);
     }
     r.maxSpeed = std::sqrt(maxSpeed2);
+    r.meanSpeed = count ? speedSum / static_cast<double>(count) : 0.0;
     r.meanDensityError = count ? sum / static_cast<double>(count) : 0.0;
     r.maxDensityError = maxError;
     return r;

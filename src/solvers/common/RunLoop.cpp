@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "RunLoop.hpp"
 
+#include "core/Clock.hpp"
 #include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
@@ -31,6 +34,30 @@ std::string format(const char* fmt, double value) {
 }
 
 using Clock = std::chrono::steady_clock;
+
+/// One step's block of the log, in OpenFOAM's layout (doc/case-format.md, "The solver's log"):
+/// foamLog's patterns read Time, deltaT, the Courant numbers and the two times.
+void logStep(std::ostream& log, double time, double dt, const std::string& limitedBy,
+             const StepReport& r, const StepSolver& solver) {
+    const double h = solver.smoothingLength();
+    std::string extra = r.extra;
+    extra.erase(0, extra.find_first_not_of(' '));
+    // Enough digits that consecutive steps differ (OpenFOAM's timePrecision grows so too).
+    const int digits = 6 + std::max(0, static_cast<int>(std::ceil(std::log10(time / dt))) - 4);
+    char timeText[48];
+    std::snprintf(timeText, sizeof timeText, "%.*g", digits, time);
+    log << "Time = " << timeText << "\n\n"
+        << "deltaT = " << format("%.6g", dt) << "  limitedBy = " << limitedBy << "\n"
+        << "Courant Number mean: " << format("%.4g", r.meanSpeed * dt / h)
+        << " max: " << format("%.4g", r.maxSpeed * dt / h) << "\n"
+        << "particles = " << solver.particleCount() << "  fluid = " << solver.fluidParticleCount()
+        << "  maxSpeed = " << format("%.3g", r.maxSpeed) << " m/s\n"
+        << "densityError mean: " << format("%.3g", 100.0 * r.meanDensityError)
+        << " % max: " << format("%.3g", 100.0 * r.maxDensityError) << " %\n"
+        << (extra.empty() ? std::string() : extra + "\n")
+        << "ExecutionTime = " << format("%.2f", core::cpuSeconds())
+        << " s  ClockTime = " << format("%.0f", core::clockSeconds()) << " s\n\n";
+}
 
 } // namespace
 
@@ -66,7 +93,8 @@ int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesys
             return 128 + pendingSignal;
         }
         const double t = solver.time();
-        double dt = solver.stableTimeStep();
+        const double stable = solver.stableTimeStep();
+        double dt = stable;
         double newTime = t + dt;
         const double nextWrite = schedule.nextWriteTime(t);
         const double remaining = nextWrite - t;
@@ -78,6 +106,16 @@ int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesys
             // 1e-8 s followed an 8e-6 s step; IISPH's pressure solve scales with 1 / dt^2).
             dt = 0.5 * remaining;
             newTime = t + dt;
+        }
+
+        // What set the step, taken from the state before it, for the steps the log shows.
+        const bool last = newTime >= settings.endTime * (1.0 - 1e-12);
+        const bool logged =
+            settings.logInterval > 0 && ((steps + 1) % settings.logInterval == 0 || last);
+        std::string limitedBy;
+        if (logged) {
+            limitedBy =
+                dt < stable * (1.0 - 1e-12) ? std::string("writeTime") : solver.timeStepLimit();
         }
 
         solver.keepGoodState();
@@ -121,13 +159,8 @@ int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesys
                     << "\n";
             }
         }
-        if (settings.logEveryStep) {
-            log << "Time = " << core::formatNumber(newTime) << "  deltaT = " << format("%.3g", dt)
-                << "  particles = " << solver.particleCount()
-                << "  maxSpeed = " << format("%.3g", r.maxSpeed)
-                << " m/s  densityError = " << format("%.2g", 100.0 * r.meanDensityError)
-                << " % (max " << format("%.2g", 100.0 * r.maxDensityError) << " %)" << r.extra
-                << "  ExecutionTime = " << format("%.1f", elapsed()) << " s\n";
+        if (logged) {
+            logStep(log, newTime, dt, limitedBy, r, solver);
         }
         const bool writeTime = schedule.isWriteTime(newTime);
         if (writeTime && settings.writeTimeDirectories) {
@@ -156,7 +189,9 @@ int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesys
     const double wall = elapsed();
     log << "\nEnd: " << steps << " steps to t = " << core::formatNumber(solver.time())
         << " s, mean deltaT = " << format("%.3g", steps ? dtSum / static_cast<double>(steps) : 0.0)
-        << " s, ExecutionTime = " << format("%.2f", wall) << " s, "
+        << " s, ExecutionTime = " << format("%.2f", core::cpuSeconds())
+        << " s, ClockTime = " << format("%.0f", core::clockSeconds()) << " s, time loop "
+        << format("%.2f", wall) << " s wall, "
         << format("%.3g", wall > 0.0 ? static_cast<double>(solver.fluidParticleCount()) *
                                            static_cast<double>(steps) / wall
                                      : 0.0)

@@ -23,6 +23,7 @@ struct StepWarning {
 /// What a step's log line shows.
 struct StepReport {
     double maxSpeed = 0.0;         ///< largest fluid speed [m/s]
+    double meanSpeed = 0.0;        ///< mean fluid speed [m/s]
     double meanDensityError = 0.0; ///< mean |rho / rho0 - 1| over the fluid [-]
     double maxDensityError = 0.0;  ///< largest |rho / rho0 - 1| [-]
     std::string extra;             ///< solver-specific fields (iterations, ...)
@@ -53,11 +54,16 @@ public:
     virtual std::size_t fluidParticleCount() const = 0;
     /// dx of the case [m]
     virtual double particleSpacing() const = 0;
+    /// h of the kernel [m]: the length of the log's Courant number |v| deltaT / h
+    virtual double smoothingLength() const = 0;
     /// The largest stable step from the current state [s] (courantNumber, maxDeltaT applied).
     virtual double stableTimeStep() const = 0;
     /// The bounds on the step from the current state (stableTimeStep is the smallest, unless
     /// fixedDeltaT or ARKODE's error control sets it).
     virtual std::vector<TimeStepCriterion> timeStepCriteria() const = 0;
+    /// What sets stableTimeStep() now, for the log: the limiting criterion's name, or what
+    /// overrides the criteria ("fixedDeltaT", "arkodeErrorControl").
+    virtual std::string timeStepLimit() const { return limitingCriterion(timeStepCriteria()).name; }
     /// One step of size dt; afterwards time() is exactly `newTime` (which is time() + dt up to
     /// round-off, so that write times are hit exactly).
     virtual void advance(double dt, double newTime) = 0;

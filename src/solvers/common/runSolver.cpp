@@ -15,6 +15,7 @@ int runSolver(const std::filesystem::path& caseDir, const std::string& solver,
     RunSettings settings;
     settings.endTime = sph.time.endTime;
     settings.writeInterval = sph.time.writeInterval;
+    settings.logInterval = sph.time.logInterval;
     return runTimeLoop(*stepper, settings, caseDir, std::cout);
 }
 

@@ -234,6 +234,11 @@ std::vector<solvers::TimeStepCriterion> IisphSolver<Dim, Kernel>::timeStepCriter
 }
 
 template <int Dim, class Kernel>
+std::string IisphSolver<Dim, Kernel>::timeStepLimit() const {
+    return fixedDeltaT_ ? std::string("fixedDeltaT") : solvers::StepSolver::timeStepLimit();
+}
+
+template <int Dim, class Kernel>
 double IisphSolver<Dim, Kernel>::stableTimeStep() const {
     if (fixedDeltaT_) {
         return *fixedDeltaT_;

@@ -245,6 +245,17 @@ double WcsphSolver<Dim, Kernel>::stableTimeStep() const {
 }
 
 template <int Dim, class Kernel>
+std::string WcsphSolver<Dim, Kernel>::timeStepLimit() const {
+    if (fixedDeltaT_) {
+        return "fixedDeltaT";
+    }
+    if (stableTimeStep() < physicalStableStep()) {
+        return "arkodeErrorControl";
+    }
+    return solvers::StepSolver::timeStepLimit();
+}
+
+template <int Dim, class Kernel>
 std::vector<solvers::TimeStepCriterion> WcsphSolver<Dim, Kernel>::timeStepCriteria() const {
     double maxAcceleration2 = 0.0;
     const auto n = static_cast<std::ptrdiff_t>(set_.size());

@@ -52,6 +52,8 @@ public:
     std::size_t particleCount() const override { return set_.size(); }
     std::size_t fluidParticleCount() const override { return fluidCount_; }
     double particleSpacing() const override { return dx_; }
+    double smoothingLength() const override { return h_; }
+    std::string timeStepLimit() const override;
     double stableTimeStep() const override;
     std::vector<solvers::TimeStepCriterion> timeStepCriteria() const override;
     void advance(double dt, double newTime) override;

@@ -3,7 +3,8 @@
 # Licence, version and the options every application shares: LICENSE is the Apache License 2.0 and every source file (C++, CMake,
 # shell and Python) says so in an SPDX line near its top; every application's -version prints
 # the one version of CMakeLists.txt (and, built from a checkout, the commit git reports), its
-# banner starts with the same, and particleGen records it in particles.vtp's field data
+# banner (OpenFOAM's: Build, Exec, Date, Time, Host, PID, Case, nProcs, Threads) starts with the
+# same, and particleGen records it in particles.vtp's field data
 # (SluiceVersion, read back with VTK's Python reader); -case without a directory is an error
 # that says so.
 set -uo pipefail
@@ -47,8 +48,9 @@ done
 
 c="$work/case"
 cp -r "$src/tests/cases/brokenInputs/base" "$c"
-banner=$( (cd "$c" && particleGen) | head -n 1)
-check "the banner names the version" '[[ "$banner" == "particleGen ($expected)  case: "* ]]'
+banner=$( (cd "$c" && OMP_NUM_THREADS=2 particleGen) | head -n 10)
+check "the banner names the version" '[ "$(sed -n 1p <<< "$banner")" = "Build   : $expected" ]'
+check "the banner names the case, the host, the PID and the threads" '[ "$(sed -n 2p <<< "$banner")" = "Exec    : particleGen" ] && [ "$(sed -n 7p <<< "$banner")" = "Case    : $(cd "$c" && pwd -P)" ] && [ "$(sed -n 5p <<< "$banner")" = "Host    : $(hostname)" ] && [[ "$(sed -n 6p <<< "$banner")" =~ ^PID\ \ \ \ \ :\ [0-9]+$ ]] && [[ "$(sed -n 9p <<< "$banner")" == "Threads : 2 "* ]]'
 recorded=$(/usr/bin/python3 -c "
 import sys, vtk
 r = vtk.vtkXMLPolyDataReader(); r.SetFileName(sys.argv[1]); r.Update()

@@ -21,9 +21,9 @@ umax = F * L**2 / (8 * nu)
 
 
 def summary(case):
-    """(steps, mean deltaT, ExecutionTime) from the solver's End: line."""
+    """(steps, mean deltaT, the time loop's wall time) from the solver's End: line."""
     log = open(os.path.join(case, "log.wcsphSolver")).read()
-    m = re.search(r"End: (\d+) steps .* mean deltaT = ([0-9.e+-]+) s, ExecutionTime = ([0-9.e+-]+) s", log)
+    m = re.search(r"End: (\d+) steps .* mean deltaT = ([0-9.e+-]+) s, .* time loop ([0-9.e+-]+) s wall", log)
     return int(m.group(1)), float(m.group(2)), float(m.group(3))
 
 
@@ -39,7 +39,7 @@ for name, case, marker in (("implicit", ".", "o"), ("explicit", "explicitRun", "
     steps, dt, seconds = summary(case)
     runs[name] = (steps, dt, seconds)
     print(f"{name}: t = {t:g} s: max |u - u_steady| = {100 * error:.2f} % of u_max; "
-          f"{steps} steps, mean deltaT = {dt:.3g} s, ExecutionTime = {seconds:.3g} s")
+          f"{steps} steps, mean deltaT = {dt:.3g} s, time loop {seconds:.3g} s wall")
     ax.plot(u * 1e6, y * 1e3, marker, ms=3, mfc="none", label=f"{name} ({steps} steps)")
 print(f"time step ratio implicit / explicit = {runs['implicit'][1] / runs['explicit'][1]:.0f}, "
       f"wall time ratio explicit / implicit = {runs['explicit'][2] / runs['implicit'][2]:.1f}")
