@@ -48,7 +48,8 @@ namespace {
 /// count, so a damaged header (block size 0) ends the process with SIGFPE inside VTK. VTK's
 /// own parser (vtkXMLDataParser) reads the XML and says where the appended data starts; each
 /// appended DataArray's header there is read and checked before the reader decompresses it:
-/// with a compressor, [blocks, blockSize, lastBlockSize, compressed sizes...]; without one, the
+/// with a compressor, [blocks, blockSize, lastBlockSize, compressed sizes...] (blocks within the
+/// file, block size not 0, the uncompressed blocks within the machine's memory); without one, the
 /// array's byte count; words of header_type (UInt32 or UInt64), little-endian as written.
 std::string appendedHeaderDamage(const std::filesystem::path& file) {
     vtkNew<vtkXMLDataParser> parser;
@@ -151,6 +152,30 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         if (first > 0 && (blockSize == 0 || lastSize > blockSize)) {
             return what + " has a damaged block header (block size " + std::to_string(blockSize) +
                    ", last block " + std::to_string(lastSize) + ")";
+        }
+        // VTK allocates each block's compressed size before it reads it, and the uncompressed
+        // size before it inflates it: a claim beyond the file, or beyond the machine, is a
+        // damaged header, not a reason to try (under AddressSanitizer the allocation aborts
+        // instead of throwing std::bad_alloc).
+        if (first == 0) {
+            continue;
+        }
+        if (const std::string over = core::exceedsMemory(static_cast<double>(first),
+                                                         static_cast<double>(blockSize), "blocks");
+            !over.empty()) {
+            return what + " has a damaged block header: it " + over;
+        }
+        std::vector<std::uint64_t> sizes(3 + first);
+        if (!readWords(at, static_cast<int>(sizes.size()), sizes.data())) {
+            return what + " lies beyond the end of the file";
+        }
+        std::uint64_t total = 0;
+        for (std::size_t b = 3; b < sizes.size(); ++b) {
+            total += std::min<std::uint64_t>(sizes[b], static_cast<std::uint64_t>(size));
+        }
+        if (total > static_cast<std::uint64_t>(size - at)) {
+            return what + " has a damaged block header: its compressed blocks claim " +
+                   std::to_string(total) + " bytes or more, more than the file holds";
         }
     }
     return "";

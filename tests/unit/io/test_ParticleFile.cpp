@@ -317,6 +317,48 @@ TEST(ParticleFile, AZeroBlockSizeIsAnInputErrorNotASignal) {
     }
 }
 
+// A fuzzParticleFile finding (600 s run, 208 executions): a compressed array whose header
+// claims a compressed block of about 8e18 bytes. VTK allocates a block's compressed size before
+// it reads it; a release build turned the std::bad_alloc into an input error, but under
+// AddressSanitizer the allocation aborts the process. The header's claims are checked against
+// the file (compressed sizes) and the machine (uncompressed) first.
+TEST(ParticleFile, ABlockSizeBeyondTheFileIsADamagedHeader) {
+    const std::filesystem::path file =
+        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/hugeBlockSize.vtp";
+    try {
+        io::readParticleFile<2>(file);
+        ADD_FAILURE() << "the damaged file was read";
+    } catch (const core::InputError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("hugeBlockSize.vtp: VTK cannot read it as XML PolyData: the data "
+                               "of array '"),
+                  std::string::npos)
+            << message;
+        EXPECT_NE(message.find("has a damaged block header: its compressed blocks claim"),
+                  std::string::npos)
+            << message;
+    }
+}
+
+// The uncompressed side of the same: particleGen's file with the velocity's block size set to
+// 2^60 bytes (one block, its compressed size unchanged). VTK would allocate 2^60 bytes to
+// inflate it.
+TEST(ParticleFile, AnUncompressedBlockBeyondTheMachineIsADamagedHeader) {
+    const std::filesystem::path file =
+        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/hugeUncompressedBlock.vtp";
+    try {
+        io::readParticleFile<2>(file);
+        ADD_FAILURE() << "the damaged file was read";
+    } catch (const core::InputError& e) {
+        const std::string message = e.what();
+        EXPECT_NE(message.find("the data of array 'velocity' has a damaged block header: it "
+                               "needs about"),
+                  std::string::npos)
+            << message;
+        EXPECT_NE(message.find("and this machine has"), std::string::npos) << message;
+    }
+}
+
 // A fuzzParticleFile finding: a field array of type "Int32g". VTK 9.1 makes no array for a type
 // it does not know and then dereferences it (vtkXMLReader::ReadXMLInformation): SIGSEGV in
 // every build. Every array's type name is checked first.
