@@ -99,7 +99,7 @@ void printBanner(const std::string& name, int argc, char** argv,
 
 int runApplication(const std::string& name, const std::string& purpose, int argc, char** argv,
                    const std::function<int(const Arguments&)>& body,
-                   const std::vector<Option>& options) {
+                   const std::vector<Option>& options, bool banner) {
     (void)clockSeconds(); // ClockTime counts from here at the latest
     const auto all = allOptions(options);
     Arguments args;
@@ -141,7 +141,9 @@ int runApplication(const std::string& name, const std::string& purpose, int argc
             args.options[a] = value;
         }
     }
-    printBanner(name, argc, argv, args.caseDir);
+    if (banner) {
+        printBanner(name, argc, argv, args.caseDir);
+    }
     try {
         if (!std::filesystem::is_directory(args.caseDir)) {
             throw InputError(args.caseDir.string(), 0, "", "the case directory does not exist");

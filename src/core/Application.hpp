@@ -40,12 +40,13 @@ struct Arguments {
     std::optional<std::string> value(const std::string& name) const;
 };
 
-/// Parses the arguments, prints the banner, runs `body` (whose result is the exit status) and
-/// turns exceptions into messages: InputError and any other exception -> "Error: ..." on
-/// stderr, exit status 1.
+/// Parses the arguments, prints the banner (unless `banner` is false: a utility whose output
+/// scripts read, as foamListTimes), runs `body` (whose result is the exit status) and turns
+/// exceptions into messages: InputError and any other exception -> "Error: ..." on stderr,
+/// exit status 1.
 int runApplication(const std::string& name, const std::string& purpose, int argc, char** argv,
                    const std::function<int(const Arguments&)>& body,
-                   const std::vector<Option>& options = {});
+                   const std::vector<Option>& options = {}, bool banner = true);
 
 /// The OpenMP threads a parallel region gets (1 without OpenMP).
 int threadCount();

@@ -63,7 +63,8 @@ FunctionObjects<Dim>::FunctionObjects(const core::Dictionary& functions, double 
                                       const std::vector<io::RegionRange>& regions,
                                       Physics<Dim> physics,
                                       const std::optional<particles::PeriodicDomain<Dim>>& domain)
-    : physics_(std::move(physics))
+    : functions_(functions)
+    , physics_(std::move(physics))
     , search_(physics_.supportRadius, domain) {
     using Types = FunctionObjectCatalogue<Dim>;
     for (const auto& name : functions.keys()) {
@@ -110,14 +111,12 @@ void clearLaterOutput(const fs::path& dir, double startTime, bool restarted) {
 }
 
 template <int Dim>
-void FunctionObjects<Dim>::open(const fs::path& caseDir, double startTime, bool restarted) {
-    for (auto& e : entries_) {
-        const fs::path dir = caseDir / "postProcessing" / e.name;
-        clearLaterOutput(dir, startTime, restarted);
-        const fs::path out = dir / core::timeName(startTime);
-        fs::create_directories(out);
-        for (const auto& q : e.object->quantities()) {
-            std::ofstream f(out / (q.name + ".dat"));
+void FunctionObjects<Dim>::openFiles(Entry& e, const fs::path& out, bool append) {
+    fs::create_directories(out);
+    for (const auto& q : e.object->quantities()) {
+        const fs::path path = out / (q.name + ".dat");
+        std::ofstream f(path, append ? std::ios::app : std::ios::trunc);
+        if (!append) {
             for (const auto& h : q.header) {
                 f << "# " << h << "\n";
             }
@@ -126,11 +125,40 @@ void FunctionObjects<Dim>::open(const fs::path& caseDir, double startTime, bool 
                 f << " " << c;
             }
             f << "\n";
-            e.paths.push_back(out / (q.name + ".dat"));
-            e.files.push_back(std::move(f));
-            failIfNotWritten(e, e.files.size() - 1);
         }
+        e.paths.push_back(path);
+        e.files.push_back(std::move(f));
+        failIfNotWritten(e, e.files.size() - 1);
     }
+}
+
+template <int Dim>
+void FunctionObjects<Dim>::open(const fs::path& caseDir, double startTime, bool restarted) {
+    for (auto& e : entries_) {
+        const fs::path dir = caseDir / "postProcessing" / e.name;
+        clearLaterOutput(dir, startTime, restarted);
+        openFiles(e, dir / core::timeName(startTime), false);
+    }
+}
+
+template <int Dim>
+void FunctionObjects<Dim>::openForPostProcess(const std::string& name, const fs::path& caseDir,
+                                              double firstTime, bool append) {
+    std::string names;
+    for (const auto& e : entries_) {
+        names += (names.empty() ? "" : ", ") + e.name;
+    }
+    std::erase_if(entries_, [&](const Entry& e) { return e.name != name; });
+    if (entries_.empty()) {
+        functions_.failWith(
+            "", "-func " + name + ": no function object of that name; " +
+                    (names.empty() ? std::string("there are none") : "the case has: " + names));
+    }
+    const fs::path out = caseDir / "postProcessing" / name / core::timeName(firstTime);
+    if (!append) {
+        fs::remove_all(out);
+    }
+    openFiles(entries_.front(), out, append);
 }
 
 template <int Dim>

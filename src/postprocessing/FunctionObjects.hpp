@@ -47,6 +47,11 @@ public:
     /// Prepares postProcessing/ of `caseDir` for a run from `startTime` (see above); until
     /// then execute() evaluates the objects and writes nothing (checkCase).
     void open(const std::filesystem::path& caseDir, double startTime, bool restarted);
+    /// postProcess: keeps only the object `name` (an InputError at `functions` naming the ones
+    /// there are when it has none of that name) and prepares postProcessing/<name>/<firstTime>/:
+    /// anew (append false, the first time processed) or to append rows to.
+    void openForPostProcess(const std::string& name, const std::filesystem::path& caseDir,
+                            double firstTime, bool append);
     ~FunctionObjects();
 
     bool empty() const { return entries_.empty(); }
@@ -66,7 +71,10 @@ private:
     };
     /// Throws core::OutputError when e's file q has failed (a full disk).
     static void failIfNotWritten(const Entry& e, std::size_t q);
+    /// Opens e's files in `out`: anew, with the header, or appending.
+    static void openFiles(Entry& e, const std::filesystem::path& out, bool append);
     std::vector<Entry> entries_;
+    const core::Dictionary functions_; ///< for the message of a name it does not have
     Physics<Dim> physics_;
     particles::NeighbourSearch<Dim> search_;
     double removedMass_ = 0.0;

@@ -19,10 +19,12 @@ add_test(NAME case.splashIsRemovedNotABlowUp COMMAND bash ${CMAKE_CURRENT_SOURCE
 add_test(NAME case.killsAndFullDisksLoseNothing
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/killSafety/run.sh)
 add_test(NAME case.logReadsAsOpenFoams COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/log/run.sh)
+add_test(NAME case.postProcessOnSavedTimes
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/postProcess/run.sh)
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
                      case.checkCase case.runWarnings case.licenceAndVersion case.geometryTutorials
                      case.splashIsRemovedNotABlowUp case.killsAndFullDisksLoseNothing
-                     case.logReadsAsOpenFoams
+                     case.logReadsAsOpenFoams case.postProcessOnSavedTimes
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)

@@ -225,7 +225,9 @@ int check(const std::filesystem::path& caseDir, const io::SphDict& sph) {
     // The solver's own set-up, its banner printed as the solver prints it.
     const auto create = sph.solver == "iisph" ? iisph::createIisphSolver : wcsph::createWcsphSolver;
     const double before = residentBytes();
-    const auto solver = create(caseDir, sph, std::cout, true);
+    solvers::SetupMode mode;
+    mode.checkOnly = true;
+    const auto solver = create(caseDir, sph, std::cout, mode);
     const double after = residentBytes();
     std::cout.flush();
     const double dx = solver->particleSpacing();

@@ -173,16 +173,21 @@ void settleSoundSpeed(CaseData<Dim>& c) {
 } // namespace
 
 template <int Dim>
-CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
+CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph, const SetupMode& mode) {
     CaseData<Dim> c;
     c.caseDir = caseDir;
     c.sph = sph;
     c.fluid = io::readFluidProperties(caseDir / "constant" / "fluidProperties", sph.dimensions);
+    c.checkOnly = mode.checkOnly;
+    c.postProcess = mode.postProcess;
+    const bool run = mode.startFile.empty();
 
-    c.startFile = startFile(caseDir, sph);
+    c.startFile = run ? startFile(caseDir, sph) : mode.startFile;
     c.start = io::readParticleFile<Dim>(c.startFile);
     c.restarted = c.start.time > 0.0;
-    refuseLaterResults(caseDir, sph, c.start.time, c.startFile);
+    if (run) {
+        refuseLaterResults(caseDir, sph, c.start.time, c.startFile);
+    }
     // The solvers hold about 850 bytes per particle (checkCase's figure for the 3D tutorials;
     // IISPH somewhat more): a particle file beyond the machine is refused before the set-up.
     if (const std::string why =
@@ -192,7 +197,7 @@ CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
                                "a run of its " + std::to_string(c.start.particles.size()) +
                                    " particles " + why);
     }
-    if (c.start.time >= sph.time.endTime) {
+    if (run && c.start.time >= sph.time.endTime) {
         throw core::InputError(sph.file, 0, "time.endTime",
                                "the start time " + core::formatNumber(c.start.time) + " s (" +
                                    c.startFile.string() + ") is not before endTime " +
@@ -214,7 +219,7 @@ CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph) {
     return c;
 }
 
-template CaseData<2> loadCase<2>(const fs::path&, const io::SphDict&);
-template CaseData<3> loadCase<3>(const fs::path&, const io::SphDict&);
+template CaseData<2> loadCase<2>(const fs::path&, const io::SphDict&, const SetupMode&);
+template CaseData<3> loadCase<3>(const fs::path&, const io::SphDict&, const SetupMode&);
 
 } // namespace sluice::solvers

@@ -70,6 +70,22 @@ std::filesystem::path startFile(const std::filesystem::path& caseDir, const io::
 /// Reads system/sphDict and refuses a case written for another solver.
 io::SphDict readSolverDict(const std::filesystem::path& caseDir, const std::string& solver);
 
+/// postProcess: a solver set up on one written time to evaluate one function object there.
+struct PostProcessing {
+    std::string function;   ///< the name under `functions:` of system/sphDict
+    double firstTime = 0.0; ///< the output goes to postProcessing/<function>/<firstTime>/
+    bool append = false;    ///< false at the first time processed: that directory anew
+};
+
+/// How a solver is set up beyond its case: for a run (the defaults), for checkCase
+/// (checkOnly), or for postProcess (the state of one time directory, nothing written but the
+/// one function object's rows).
+struct SetupMode {
+    bool checkOnly = false;                    ///< set up and check, write nothing
+    std::filesystem::path startFile;           ///< empty: startFile(caseDir, sph)
+    std::optional<PostProcessing> postProcess; ///< with startFile and checkOnly
+};
+
 template <int Dim>
 struct CaseData {
     std::filesystem::path caseDir;
@@ -82,6 +98,7 @@ struct CaseData {
     std::string soundSpeedReason; ///< for the log
     bool restarted = false;       ///< started from a time directory other than 0/ at t = 0
     bool checkOnly = false;       ///< checkCase: set up and check, write nothing
+    std::optional<PostProcessing> postProcess; ///< postProcess: evaluate this at the start
 };
 
 /// The viscosity model of the case (models/viscosity/ViscosityModels.hpp), for a solver whose
@@ -99,10 +116,15 @@ models::ViscosityModel createViscosity(const CaseData<Dim>& data, const Kernel& 
     return models::createViscosity<Dim>(data.sph.section("viscosity"), c, W);
 }
 
+/// The case, its start particles from `mode.startFile` when given (postProcess: any written
+/// time, where a run's start must precede endTime and later time directories are refused).
 template <int Dim>
-CaseData<Dim> loadCase(const std::filesystem::path& caseDir, const io::SphDict& sph);
+CaseData<Dim> loadCase(const std::filesystem::path& caseDir, const io::SphDict& sph,
+                       const SetupMode& mode = {});
 
-extern template CaseData<2> loadCase<2>(const std::filesystem::path&, const io::SphDict&);
-extern template CaseData<3> loadCase<3>(const std::filesystem::path&, const io::SphDict&);
+extern template CaseData<2> loadCase<2>(const std::filesystem::path&, const io::SphDict&,
+                                        const SetupMode&);
+extern template CaseData<3> loadCase<3>(const std::filesystem::path&, const io::SphDict&,
+                                        const SetupMode&);
 
 } // namespace sluice::solvers

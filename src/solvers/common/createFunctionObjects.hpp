@@ -3,7 +3,8 @@
 // The function objects of a case (postprocessing/FunctionObjects.hpp), with what they use of a
 // solver: its kernel, the fluid's constants and its pair term (for forces). Nothing when
 // system/sphDict lists no `functions:` (or the case has no sphDict file, as in benchmarks);
-// with checkOnly (checkCase) the objects are built and checked, and write nothing.
+// with checkOnly (checkCase) the objects are built and checked, and write nothing; for
+// postProcess only the one it names is kept, writing into postProcessing/<name>/<firstTime>/.
 
 #include "io/FluidProperties.hpp"
 #include "postprocessing/FunctionObjects.hpp"
@@ -32,6 +33,11 @@ createFunctionObjects(const CaseData<Dim>& data, const Kernel& W,
     auto functions = std::make_unique<postprocessing::FunctionObjects<Dim>>(
         data.sph.section("functions"), data.start.time, data.start.extras.regions, std::move(p),
         domain);
+    if (data.postProcess) {
+        functions->openForPostProcess(data.postProcess->function, data.caseDir,
+                                      data.postProcess->firstTime, data.postProcess->append);
+        return functions;
+    }
     if (functions->empty()) {
         return nullptr;
     }

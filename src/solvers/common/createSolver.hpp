@@ -25,15 +25,14 @@ std::unique_ptr<StepSolver> createSolver(CaseData<Dim> data, std::ostream& log) 
         });
 }
 
-/// @param checkOnly  set up and check the case without writing anything (checkCase)
+/// @param mode  a run (the defaults), checkCase's check that writes nothing, or postProcess
 template <template <int, class> class Solver>
 std::unique_ptr<StepSolver> createSolver(const std::filesystem::path& caseDir,
                                          const io::SphDict& sph, std::ostream& log,
-                                         bool checkOnly) {
+                                         const SetupMode& mode) {
     const auto withDimension = [&]<int Dim>() {
-        auto data = loadCase<Dim>(caseDir, sph);
-        data.checkOnly = checkOnly;
-        if (!checkOnly) {
+        auto data = loadCase<Dim>(caseDir, sph, mode);
+        if (!mode.checkOnly) {
             // What a killed run left: its staging copies go, and the .pvd lists exactly the
             // time directories there are (a kill between a directory's rename and the .pvd's
             // left the newest one unlisted).

@@ -11,7 +11,7 @@ namespace sluice::solvers {
 int runSolver(const std::filesystem::path& caseDir, const std::string& solver,
               const SolverFactory& create) {
     const io::SphDict sph = readSolverDict(caseDir, solver);
-    auto stepper = create(caseDir, sph, std::cout, false);
+    auto stepper = create(caseDir, sph, std::cout, SetupMode{});
     RunSettings settings;
     settings.endTime = sph.time.endTime;
     settings.writeInterval = sph.time.writeInterval;

@@ -4,6 +4,7 @@
 // the time loop — so that wcsphSolver and iisphSolver share every line of it.
 
 #include "io/SphDict.hpp"
+#include "solvers/common/CaseSetup.hpp"
 #include "solvers/common/StepSolver.hpp"
 
 #include <filesystem>
@@ -16,7 +17,7 @@ namespace sluice::solvers {
 
 using SolverFactory = std::function<std::unique_ptr<StepSolver>(
     const std::filesystem::path& caseDir, const io::SphDict& sph, std::ostream& log,
-    bool checkOnly)>;
+    const SetupMode& mode)>;
 
 /// Runs the case with the solver named `solver` ("wcsph"); returns the exit status.
 int runSolver(const std::filesystem::path& caseDir, const std::string& solver,

@@ -71,7 +71,17 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     if (functions_) {
         functions_->setRemovedMass(outflow_.totals().mass);
     }
-    if (functions_ && !data.restarted) {
+    if (functions_ && (!data.restarted || data.postProcess)) {
+        // The start row: forces' pair term needs what a step leaves, the walls' pressure
+        // (setIncompressibleMasses cleared it: the start row of a run gave half the fluid's
+        // weight on the floor) and no-slip velocity, from this state and in its order, the
+        // fluid's fields unchanged. The first step lists anew, as after a write.
+        search_.findNeighbours(set_.position, set_.kind);
+        computePairKernels(set_, search_, W_, pairKernels_);
+        iisph::prepareWallExtrapolation(set_, search_, pairKernels_, gravity_, walls_);
+        iisph::extrapolateWallPressure(set_, search_, pairKernels_, walls_, set_.pressure);
+        computeNonPressureAcceleration();
+        wroteState_ = true;
         functions_->execute(time_, set_, true); // the start time's row
     }
 }
@@ -480,8 +490,8 @@ void IisphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
 
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,
                                                        const io::SphDict& sph, std::ostream& log,
-                                                       bool checkOnly) {
-    return solvers::createSolver<IisphSolver>(caseDir, sph, log, checkOnly);
+                                                       const solvers::SetupMode& mode) {
+    return solvers::createSolver<IisphSolver>(caseDir, sph, log, mode);
 }
 
 // The kernels that tests and benchmarks construct this class with directly; createSolver above

@@ -163,6 +163,6 @@ private:
 /// Builds the IISPH solver for a case: dimension and kernel from system/sphDict.
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const std::filesystem::path& caseDir,
                                                        const io::SphDict& sph, std::ostream& log,
-                                                       bool checkOnly = false);
+                                                       const solvers::SetupMode& mode = {});
 
 } // namespace sluice::iisph

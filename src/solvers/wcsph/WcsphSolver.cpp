@@ -80,7 +80,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     if (functions_) {
         functions_->setRemovedMass(outflow_.totals().mass);
     }
-    if (functions_ && !data.restarted) {
+    if (functions_ && (!data.restarted || data.postProcess)) {
         functions_->execute(time_, set_, true); // the start time's row
     }
 }
@@ -166,6 +166,13 @@ void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& d
             search_.findNeighbours(set_.position, set_.kind);
         }
         wroteState_ = true;
+        if (data.postProcess) {
+            // The pair term of forces needs the caches a step's acceleration leaves (P / rho^2,
+            // R_a, the walls' pressure and velocity): formed from this state, in its order.
+            computeFluidPressure();
+            updateWalls(time_, 0.0);
+            computeAcceleration();
+        }
         return;
     }
     updateNeighbours(); // the lists the first density update needs
@@ -656,8 +663,8 @@ void WcsphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
 
 std::unique_ptr<solvers::StepSolver> createWcsphSolver(const fs::path& caseDir,
                                                        const io::SphDict& sph, std::ostream& log,
-                                                       bool checkOnly) {
-    return solvers::createSolver<WcsphSolver>(caseDir, sph, log, checkOnly);
+                                                       const solvers::SetupMode& mode) {
+    return solvers::createSolver<WcsphSolver>(caseDir, sph, log, mode);
 }
 
 // The kernels that tests and benchmarks construct this class with directly; createSolver above

@@ -184,6 +184,6 @@ private:
 /// Builds the WCSPH solver for a case: dimension and kernel from system/sphDict.
 std::unique_ptr<solvers::StepSolver> createWcsphSolver(const std::filesystem::path& caseDir,
                                                        const io::SphDict& sph, std::ostream& log,
-                                                       bool checkOnly = false);
+                                                       const solvers::SetupMode& mode = {});
 
 } // namespace sluice::wcsph

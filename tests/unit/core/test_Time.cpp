@@ -65,3 +65,40 @@ TEST(Time, FindsTheLatestTimeDirectory) {
     std::filesystem::remove_all(dir);
     EXPECT_FALSE(latestTime(dir));
 }
+
+// OpenFOAM's -time syntax (postProcess, listTimes): single times, closed and open ranges with
+// their bounds included, lists of them, -latestTime of the selection; a malformed list is
+// refused with what was expected.
+TEST(SelectTimes, TimesAndRangesAsOpenFoamReadsThem) {
+    std::vector<TimeDirectory> all;
+    for (const double t : {0.0, 0.004, 0.008, 0.012, 0.016, 1.0}) {
+        all.push_back({timeName(t), t, timeName(t)});
+    }
+    const auto names = [&](const std::string& ranges, bool latest = false) {
+        std::string s;
+        for (const auto& t : selectTimes(all, ranges, latest)) {
+            s += (s.empty() ? "" : " ") + t.name;
+        }
+        return s;
+    };
+    EXPECT_EQ(names(""), "0 0.004 0.008 0.012 0.016 1");
+    EXPECT_EQ(names("0.008"), "0.008");
+    EXPECT_EQ(names("0.008:0.012"), "0.008 0.012");
+    EXPECT_EQ(names(":0.004"), "0 0.004");
+    EXPECT_EQ(names("0.012:"), "0.012 0.016 1");
+    EXPECT_EQ(names("0,0.01:0.013,1"), "0 0.012 1");
+    EXPECT_EQ(names("0.0080000000001"), "0.008"); // within 1e-9
+    EXPECT_EQ(names("0.0081"), "");
+    EXPECT_EQ(names("", true), "1");
+    EXPECT_EQ(names(":0.01", true), "0.008");
+    for (const std::string bad : {"x", "0.1:x", ":", "1:2:3", "0.1,", ",0.1", "0.1;0.2", "nan"}) {
+        try {
+            selectTimes(all, bad, false);
+            ADD_FAILURE() << "'" << bad << "' was read";
+        } catch (const std::invalid_argument& e) {
+            EXPECT_NE(std::string(e.what()).find("expected times and ranges such as"),
+                      std::string::npos)
+                << e.what();
+        }
+    }
+}
