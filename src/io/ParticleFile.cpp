@@ -317,6 +317,12 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     writtenBy->SetName("SluiceVersion");
     writtenBy->InsertNextValue(core::versionLine());
     poly->GetFieldData()->AddArray(writtenBy);
+    for (const auto& [key, value] : extras.fieldStrings) {
+        auto a = vtkSmartPointer<vtkStringArray>::New();
+        a->SetName(key.c_str());
+        a->InsertNextValue(value);
+        poly->GetFieldData()->AddArray(a);
+    }
     for (const auto& r : extras.regions) {
         auto a = vtkSmartPointer<vtkDoubleArray>::New();
         a->SetName(("region:" + r.name).c_str());
@@ -324,6 +330,27 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
         a->SetValue(0, static_cast<double>(r.firstId));
         a->SetValue(1, static_cast<double>(r.count));
         poly->GetFieldData()->AddArray(a);
+    }
+    if (!extras.regions.empty()) {
+        auto names = vtkSmartPointer<vtkStringArray>::New();
+        names->SetName("regionNames");
+        for (const auto& r : extras.regions) {
+            names->InsertNextValue(r.name);
+        }
+        poly->GetFieldData()->AddArray(names);
+        vtkNew<vtkIntArray> region;
+        region->SetName("region");
+        region->SetNumberOfTuples(n);
+        for (vtkIdType i = 0; i < n; ++i) {
+            int index = -1;
+            for (std::size_t r = 0; r < extras.regions.size() && index < 0; ++r) {
+                index = extras.regions[r].contains(set.id[static_cast<std::size_t>(i)])
+                            ? static_cast<int>(r)
+                            : -1;
+            }
+            region->SetValue(i, index);
+        }
+        pd->AddArray(region);
     }
 
     vtkNew<vtkXMLPolyDataWriter> writer;
@@ -498,8 +525,8 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
         const std::string arrayName = source && source->GetName() ? source->GetName() : "";
         if (source == nullptr || arrayName.empty() || arrayName == "velocity" ||
             arrayName == "density" || arrayName == "pressure" || arrayName == "mass" ||
-            arrayName == "kind" || arrayName == "id") {
-            continue;
+            arrayName == "kind" || arrayName == "id" || arrayName == "region") {
+            continue; // region: written from the ids and the regions each time
         }
         ExtraArray extra{arrayName, source->GetNumberOfComponents(), {}};
         extra.values.resize(static_cast<std::size_t>(n * extra.components));

@@ -37,6 +37,10 @@ struct RegionRange {
 struct Extras {
     std::vector<ExtraArray> arrays;
     std::map<std::string, double> fieldValues;
+    std::map<std::string, std::string> fieldStrings; ///< written only (kernel: its name)
+    /// Written as the field arrays region:<name>, and for ParaView's Threshold as the point
+    /// array `region` (Int32: the index in this list of the region holding the particle's id,
+    /// -1 for none) with the field array `regionNames` (strings, in the same order).
     std::vector<RegionRange> regions;
 
     const ExtraArray* array(const std::string& name) const {

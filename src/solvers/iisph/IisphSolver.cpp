@@ -464,6 +464,8 @@ IisphSolver<Dim, Kernel>::extras(const particles::ParticleSet<Dim>& set,
                                  const std::vector<Vec>& change,
                                  const typename solvers::Outflow<Dim>::Totals& removed) const {
     io::Extras e;
+    e.fieldValues["smoothingLength"] = h_; // for ParaView's SPH filters, with the kernel's name
+    e.fieldStrings["kernel"] = Kernel::name;
     e.regions = regions_;
     outflow_.addTo(e, removed);
     if (implicitViscosity_ && change.size() == set.size()) {

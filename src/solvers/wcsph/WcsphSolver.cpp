@@ -609,6 +609,8 @@ WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration,
                                  const std::vector<Vec>& viscousChange, double arkodeNextStep,
                                  const typename Outflow::Totals& removed) const {
     io::Extras e;
+    e.fieldValues["smoothingLength"] = h_; // for ParaView's SPH filters, with the kernel's name
+    e.fieldStrings["kernel"] = Kernel::name;
     outflow_.addTo(e, removed);
     io::ExtraArray a{"acceleration", 3, std::vector<double>(3 * acceleration.size(), 0.0)};
     for (std::size_t i = 0; i < acceleration.size(); ++i) {

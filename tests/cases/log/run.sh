@@ -44,6 +44,20 @@ for solver in wcsph iisph; do
     check "$solver: ExecutionTime and ClockTime never decrease" 'awk "{ if (\$2 < e || \$3 < w) bad = 1; e = \$2; w = \$3 } END { exit bad }" "$c/logs/executionTime"'
     check "$solver: each step names what limited it" '! awk "{ print \$2 }" "$c/logs/limitedBy" | grep -v -x -E "acoustic|force|viscous|velocity|maxDeltaT|writeTime"'
 done
+for solver in wcsph iisph; do
+    c="$work/$solver"
+    h=$(sed -n 's/.* h = \([0-9.e+-]*\) m.*/\1/p' "$c/log.all" | head -n 1)
+    fields=$(/usr/bin/python3 -c "
+import sys, vtk
+r = vtk.vtkXMLPolyDataReader(); r.SetFileName(sys.argv[1]); r.Update()
+o = r.GetOutput(); fd = o.GetFieldData(); pd = o.GetPointData()
+names = fd.GetAbstractArray('regionNames'); region = pd.GetArray('region')
+counts = [sum(1 for i in range(o.GetNumberOfPoints()) if region.GetValue(i) == k) for k in range(names.GetNumberOfValues())]
+recorded = [int(fd.GetArray('region:' + names.GetValue(k)).GetValue(1)) for k in range(names.GetNumberOfValues())]
+print(fd.GetArray('smoothingLength').GetValue(0), fd.GetAbstractArray('kernel').GetValue(0), counts == recorded and min(counts) > 0)
+" "$c/0.02/particles.vtp" 2>&1)
+    check "$solver: particles.vtp gives ParaView the smoothing length ($h m), the kernel and a region array ($fields)" '[ "$(awk -v h="$h" "{ d = \$1 - h; if (d < 0) d = -d; print (d <= 1e-6 * h) \" \" \$2 \" \" \$3 }" <<< "$fields")" = "1 wendlandC2 True" ]'
+done
 check "iisph: every block has its pressure iterations" '[ "$(wc -l < "$work/iisph/logs/pressureIterations")" -eq "$(wc -l < "$work/iisph/logs/Time")" ]'
 check "wcsph: no pressure iterations" '[ ! -s "$work/wcsph/logs/pressureIterations" ]'
 

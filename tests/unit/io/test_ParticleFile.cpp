@@ -6,12 +6,15 @@
 
 #include <gtest/gtest.h>
 #include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
 #include <cstring>
@@ -163,6 +166,49 @@ TEST(ParticleFile, ExtraArraysAreWritten) {
     EXPECT_EQ(back.extras.fieldValues.at("soundSpeed"), 1.0 / 3.0);
     ASSERT_NE(back.extras.array("acceleration"), nullptr);
     EXPECT_EQ(back.extras.array("velocity"), nullptr);
+    fs::remove_all(dir);
+}
+
+// For ParaView (issue 18, item 4): the point array `region` (the index of the region holding
+// each id, -1 for none) and `regionNames`, the kernel's name and smoothing length as field
+// data. `region` is derived from the ids, so reading it back adds no extra array.
+TEST(ParticleFile, RegionsAndTheKernelAreThereForParaView) {
+    const auto dir = scratch("regions");
+    auto set = randomSet<2>(10);
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        set.id[i] = static_cast<std::int64_t>(i);
+    }
+    io::Extras extras;
+    extras.regions = {{"water", 0, 6}, {"tank", 6, 3}}; // id 9 in none
+    extras.fieldStrings["kernel"] = "wendlandC2";
+    extras.fieldValues["smoothingLength"] = 0.013;
+    io::writeParticleFile<2>(dir / "p.vtp", set, 0.0, 0.01, extras);
+
+    vtkNew<vtkXMLPolyDataReader> r;
+    r->SetFileName((dir / "p.vtp").c_str());
+    r->Update();
+    auto* region = vtkIntArray::SafeDownCast(r->GetOutput()->GetPointData()->GetArray("region"));
+    ASSERT_NE(region, nullptr);
+    for (vtkIdType i = 0; i < 10; ++i) {
+        EXPECT_EQ(region->GetValue(i), i < 6 ? 0 : (i < 9 ? 1 : -1)) << i;
+    }
+    auto* names = vtkStringArray::SafeDownCast(
+        r->GetOutput()->GetFieldData()->GetAbstractArray("regionNames"));
+    ASSERT_NE(names, nullptr);
+    ASSERT_EQ(names->GetNumberOfValues(), 2);
+    EXPECT_EQ(names->GetValue(0), "water");
+    EXPECT_EQ(names->GetValue(1), "tank");
+    auto* kernel =
+        vtkStringArray::SafeDownCast(r->GetOutput()->GetFieldData()->GetAbstractArray("kernel"));
+    ASSERT_NE(kernel, nullptr);
+    EXPECT_EQ(kernel->GetValue(0), "wendlandC2");
+
+    const auto back = io::readParticleFile<2>(dir / "p.vtp");
+    EXPECT_EQ(back.extras.array("region"), nullptr);
+    EXPECT_TRUE(back.extras.arrays.empty());
+    ASSERT_EQ(back.extras.regions.size(), 2u);
+    EXPECT_EQ(back.extras.regions[1].name, "tank");
+    EXPECT_EQ(back.extras.fieldValues.at("smoothingLength"), 0.013);
     fs::remove_all(dir);
 }
 
