@@ -2,6 +2,7 @@
 #include "FunctionObjects.hpp"
 
 #include "core/InputError.hpp"
+#include "core/Log.hpp"
 #include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
@@ -165,6 +166,31 @@ template <int Dim>
 FunctionObjects<Dim>::~FunctionObjects() = default;
 
 template <int Dim>
+void FunctionObjects<Dim>::warnOfMissingValues(const Entry& e,
+                                               const std::vector<std::vector<double>>& rows,
+                                               double t) {
+    const auto quantities = e.object->quantities();
+    std::string missing;
+    for (std::size_t q = 0; q < rows.size() && q < quantities.size(); ++q) {
+        std::string columns;
+        for (std::size_t c = 0; c < rows[q].size() && c < quantities[q].columns.size(); ++c) {
+            if (std::isnan(rows[q][c])) {
+                columns += (columns.empty() ? "" : " ") + quantities[q].columns[c];
+            }
+        }
+        if (!columns.empty()) {
+            missing += (missing.empty() ? "" : "; ") + quantities[q].name + ": " + columns;
+        }
+    }
+    if (!missing.empty()) {
+        core::warning("function object '" + e.name + "' has no value at t = " + number(t) +
+                      " s in columns (" + missing +
+                      "): no fluid is near their points, which may lie outside the particles; "
+                      "they read nan until fluid reaches them");
+    }
+}
+
+template <int Dim>
 void FunctionObjects<Dim>::failIfNotWritten(const Entry& e, std::size_t q) {
     if (!e.files[q]) {
         throw core::OutputError("cannot write " + e.paths[q].string() +
@@ -189,6 +215,10 @@ void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& 
         }
         const auto rows =
             e.object->evaluate(FieldContext<Dim>{set, search_, physics_, removedMass_});
+        if (!e.evaluated) {
+            e.evaluated = true;
+            warnOfMissingValues(e, rows, t);
+        }
         for (std::size_t q = 0; q < rows.size() && q < e.files.size(); ++q) {
             std::string line = number(t);
             for (const double v : rows[q]) {

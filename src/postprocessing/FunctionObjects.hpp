@@ -64,13 +64,17 @@ private:
     struct Entry {
         std::string name;
         std::unique_ptr<FunctionObject<Dim>> object;
-        double interval = 0.0; ///< 0: every step
-        long lastIndex = 0;    ///< floor(t / interval) of the last evaluation
+        double interval = 0.0;  ///< 0: every step
+        long lastIndex = 0;     ///< floor(t / interval) of the last evaluation
+        bool evaluated = false; ///< the first evaluation warns of columns without a value
         std::vector<std::ofstream> files;
         std::vector<std::filesystem::path> paths; ///< of files, for messages
     };
     /// Throws core::OutputError when e's file q has failed (a full disk).
     static void failIfNotWritten(const Entry& e, std::size_t q);
+    /// The first evaluation's warning of columns that are nan (a point outside the fluid).
+    static void warnOfMissingValues(const Entry& e, const std::vector<std::vector<double>>& rows,
+                                    double t);
     /// Opens e's files in `out`: anew, with the header, or appending.
     static void openFiles(Entry& e, const std::filesystem::path& out, bool append);
     std::vector<Entry> entries_;

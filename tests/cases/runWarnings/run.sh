@@ -41,6 +41,15 @@ run viscous wcsph 20 "viscosity: {model: morris, solution: implicit, implicit: {
 check "an unconverged implicit viscous solve is a warning" '[ "$status" -eq 0 ] && [[ "$log" == *"the implicit viscous solve stopped after 1 iterations (viscosity.implicit.maxIterations) at relative residual"* ]]'
 check "... counted in the end summary" '[[ "$log" =~ Warning:\ viscous\ solve\ not\ converged\ in\ [0-9]+\ of\ the\ [0-9]+\ steps ]]'
 
+# 3b. Issue 18, item 7: a probe whose point lies outside every particle (a typo: y = 5 m over
+#     a 0.2 m column) is a warning at its first row naming the columns, and a wall sensor's normal
+#     that is not a unit vector is a warning; the probe inside the water gives no warning.
+run probes wcsph 20 "functions:
+  sensors: {type: probes, fields: [pressure], points: [[0.05, 0.05], [0.05, 5]]}
+  wall: {type: wallPressure, points: [[0.0, 0.05]], normal: [2, 0]}"
+check "a probe outside the particles is a warning naming its columns" '[ "$status" -eq 0 ] && [ "$(grep -c "function object '"'"'sensors'"'"' has no value at t = 0 s in columns (pressure: 1): no fluid is near their points" <<<"$log")" -eq 1 ]'
+check "a sensor normal that is not a unit vector is a warning" '[[ "$log" == *"key '"'"'functions.wall.normal'"'"': [2, 0] is not a unit vector (length 2); the sensor uses its direction"* ]]'
+
 # 4. None of them where nothing is wrong.
 run quiet wcsph 20 ""
 check "a sound case has no such warning" '[ "$status" -eq 0 ] && ! grep -q "Warning:" <<<"$log"'
