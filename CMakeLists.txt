@@ -31,6 +31,7 @@ find_package(SUNDIALS REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(applications)
+include(SluiceInstall)
 
 if(SLUICE_FUZZ)
     add_subdirectory(fuzz)

@@ -32,6 +32,7 @@ add_library(sluice_core
     ${CMAKE_CURRENT_BINARY_DIR}/Version.cpp
 )
 add_library(sluice::core ALIAS sluice_core)
-target_include_directories(sluice_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(sluice_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                           $<INSTALL_INTERFACE:include/sluice>)
 target_link_libraries(sluice_core PUBLIC yaml-cpp Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX)
 sluice_set_warnings(sluice_core)

@@ -6,7 +6,8 @@ add_library(sluice_io
     TimeDirectories.cpp
 )
 add_library(sluice::io ALIAS sluice_io)
-target_include_directories(sluice_io PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(sluice_io PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                           $<INSTALL_INTERFACE:include/sluice>)
 target_link_libraries(sluice_io
     PUBLIC sluice::core sluice::particles sluice::kernels sluice::models VTK::CommonCore
     VTK::CommonDataModel

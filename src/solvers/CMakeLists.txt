@@ -9,7 +9,8 @@ add_library(sluice_solvers
     iisph/IisphSolver.cpp
 )
 add_library(sluice::solvers ALIAS sluice_solvers)
-target_include_directories(sluice_solvers PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(sluice_solvers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src>
+                           $<INSTALL_INTERFACE:include/sluice>)
 target_link_libraries(sluice_solvers PUBLIC sluice::core sluice::io sluice::particles
                                             sluice::kernels sluice::models sluice::integration
                                             sluice::postprocessing)

@@ -2,4 +2,4 @@
 add_executable(iisphSolver iisphSolver.cpp)
 target_link_libraries(iisphSolver PRIVATE sluice::solvers)
 sluice_set_warnings(iisphSolver)
-install(TARGETS iisphSolver RUNTIME DESTINATION bin)
+install(TARGETS iisphSolver RUNTIME DESTINATION bin COMPONENT applications)
