@@ -100,3 +100,29 @@ def function_object(case, name, quantity):
         raise FileNotFoundError(f"no {root}/<time>/{quantity}.dat (run the solver first)")
     rows = np.vstack(data)
     return rows[np.argsort(rows[:, 0], kind="stable")]
+
+
+def function_object_header(case, name, quantity):
+    """The '#' lines at the top of a function object's <quantity>.dat, without the '# ', from
+    its first segment postProcessing/<name>/<startTime>/ (each segment starts with the same
+    header): what the object measures (e.g. "Probe 0 (0.2 0.05 0)"), then "Time" and the
+    column names. Raises FileNotFoundError when there is none."""
+    root = os.path.join(case, "postProcessing", name)
+    starts = []
+    if os.path.isdir(root):
+        for d in os.listdir(root):
+            try:
+                starts.append((float(d), d))
+            except ValueError:
+                continue
+    for _, d in sorted(starts):
+        path = os.path.join(root, d, quantity + ".dat")
+        if os.path.isfile(path):
+            header = []
+            with open(path) as f:
+                for line in f:
+                    if not line.startswith("#"):
+                        break
+                    header.append(line[1:].strip())
+            return header
+    raise FileNotFoundError(f"no {root}/<time>/{quantity}.dat (run the solver first)")

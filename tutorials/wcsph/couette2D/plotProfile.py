@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 """Start-up Couette flow: u(y) at t = 0.1, 0.3 and 1 s against the series solution
 (refdata/analytic.py, couette_transient), from the particles of the time directories, and the
-probes' velocity at five heights over time (postProcessing/profile/0/velocity.dat). Writes
-profile.png and prints the errors relative to the plate speed U."""
+probes' velocity at five heights over time (postProcessing/profile/<time>/velocity.dat, every
+start time of a restarted run, in time order). Writes profile.png and prints the errors relative
+to the plate speed U."""
 import os
 import sys
 
@@ -33,7 +34,7 @@ ax.set_ylabel("y [mm]")
 ax.set_title("particles (dots), series solution (lines)")
 ax.legend()
 
-probes = np.loadtxt("postProcessing/profile/0/velocity.dat")
+probes = sluicecase.function_object(".", "profile", "velocity")
 heights = [1.25e-4, 2.5e-4, 5.0e-4, 7.5e-4, 8.75e-4]
 t = probes[:, 0]
 for k, y in enumerate(heights):

@@ -6,7 +6,8 @@ columnHeight.png and prints the errors the validation test checks.
 Both come from the function objects of system/sphDict, written during the run: the front is
 surgeFront's (the largest x of the largest connected body of fluid, plus dx/2, so a lone splash
 ahead of the surge does not count), the column height freeSurfaceGauge's at 2 dx from the back
-wall (postProcessing/front/0/front.dat, postProcessing/column/0/elevation.dat)."""
+wall (postProcessing/front/<time>/front.dat, postProcessing/column/<time>/elevation.dat, every
+start time of a restarted run, in time order). The solver is the one system/sphDict names."""
 import os
 import sys
 
@@ -15,14 +16,15 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
-import sluicecase  # refdata()
+import sluicecase  # function_object(), refdata()
+import yaml
 
 with open("system/sphDict") as f:
-    solver = next(line.split()[1] for line in f if line.startswith("solver:")).upper()
+    solver = str(yaml.safe_load(f)["solver"]).upper()
 a, g = 0.05715, 9.81
 # The function objects of system/sphDict: the surge front and the column gauge.
-front_rows = np.loadtxt("postProcessing/front/0/front.dat")
-column_rows = np.loadtxt("postProcessing/column/0/elevation.dat")
+front_rows = sluicecase.function_object(".", "front", "front")
+column_rows = sluicecase.function_object(".", "column", "elevation")
 T, Z = front_rows[:, 0] * np.sqrt(2 * g / a), front_rows[:, 1] / a
 tau, Hc = column_rows[:, 0] * np.sqrt(g / a), np.nan_to_num(column_rows[:, 1]) / (2 * a)
 

@@ -8,18 +8,23 @@ the box and the largest pressure of each sensor.
 
 experiment.csv, when given, is the measured data of SPHERIC Test 2 (Kleefsman et al. 2005;
 https://www.spheric-sph.org/tests/test-02): columns named Time, P1 ... P8, H1 ... H4 (comma- or
-space-separated, '#' lines skipped). The repository does not carry it."""
+space-separated, '#' lines skipped). The repository does not carry it.
+
+The function objects' rows are those of postProcessing/<name>/<time>/<quantity>.dat, every start
+time of a restarted run, in time order."""
 import os
 import sys
 
+sys.path.insert(0, os.path.join(os.environ.get("SLUICE_DIR", "../../.."), "etc", "python"))
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+import sluicecase  # function_object()
 
 
 def load(name, quantity):
-    return np.loadtxt(os.path.join("postProcessing", name, "0", quantity + ".dat"))
+    return sluicecase.function_object(".", name, quantity)
 
 
 front, top = load("frontFace", "pressure"), load("topFace", "pressure")

@@ -16,13 +16,12 @@ computes the same ones):
 
 The sensors are the wallPressure function object `wall` of system/sphDict
 (postProcessing/wall/<time>/pressure.dat, every start time of a restarted run, in time order)."""
-import glob
 import os
 import sys
 
 sys.path.insert(0, os.path.join(os.environ.get("SLUICE_DIR", "../../.."), "etc", "python"))
 import numpy as np
-import sluicecase  # refdata()
+import sluicecase  # function_object(), refdata()
 import yaml
 
 H, G, RHO0 = 0.6, 9.81, 1000.0
@@ -42,9 +41,7 @@ SENSORS = [
 
 def read_sensors(case=".", name="wall"):
     """T and p / (rho g H) of each sensor (a column each); nan (no fluid near) as 0."""
-    dirs = sorted(glob.glob(os.path.join(case, "postProcessing", name, "*")),
-                  key=lambda d: float(os.path.basename(d)))
-    rows = np.vstack([np.atleast_2d(np.loadtxt(os.path.join(d, "pressure.dat"))) for d in dirs])
+    rows = sluicecase.function_object(case, name, "pressure")
     return rows[:, 0] * np.sqrt(G / H), np.nan_to_num(rows[:, 1:]) / (RHO0 * G * H)
 
 

@@ -1,31 +1,36 @@
 # SPDX-License-Identifier: Apache-2.0
 """Hydrostatic tank: the pressure the function objects of system/sphDict measured, averaged
 over 1 s <= t <= 1.5 s, against p = rho0 g (H - y): the probes down the middle of the tank
-(postProcessing/profile/0/pressure.dat) and the floor sensor (postProcessing/floor/0/
-pressure.dat). Writes pressure.png and prints the errors."""
+(postProcessing/profile/<time>/pressure.dat) and the floor sensor (postProcessing/floor/<time>/
+pressure.dat), every start time of a restarted run, in time order. The solver is the one
+system/sphDict names. Writes pressure.png and prints the errors."""
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.environ.get("SLUICE_DIR", "../../.."), "etc", "python"))
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+import sluicecase  # function_object(), function_object_header()
+import yaml
 
 with open("system/sphDict") as f:
-    solver = next(line.split()[1] for line in f if line.startswith("solver:")).upper()
+    solver = str(yaml.safe_load(f)["solver"]).upper()
 rho0, g, H = 1000.0, 9.81, 0.4
 
 
-def settled(file):
-    rows = np.atleast_2d(np.loadtxt(file))
+def settled(name):
+    rows = sluicecase.function_object(".", name, "pressure")
     return rows[rows[:, 0] >= 1.0 - 1e-9, 1:].mean(axis=0)
 
 
-heights = []
-with open("postProcessing/profile/0/pressure.dat") as f:
-    for line in f:
-        if line.startswith("# Probe"):
-            heights.append(float(line.split("(")[1].split()[1]))
-heights = np.array(heights)
-probes = settled("postProcessing/profile/0/pressure.dat")
-floor = settled("postProcessing/floor/0/pressure.dat")[0]
+# The probes' points, "Probe <i> (x y z)", from the header of their file.
+heights = np.array([float(line.split("(")[1].split()[1])
+                    for line in sluicecase.function_object_header(".", "profile", "pressure")
+                    if line.startswith("Probe")])
+probes = settled("profile")
+floor = settled("floor")[0]
 exact = rho0 * g * (H - heights)
 errors = (probes - exact) / exact
 print(f"probes, y = {heights[0]:g} ... {heights[-1]:g} m: largest error {100 * np.max(np.abs(errors)):.2f} %")

@@ -1,11 +1,11 @@
 # SPDX-License-Identifier: Apache-2.0
 """Lid-driven cavity: u on the vertical centreline x = 0.5 and v on the horizontal one y = 0.5,
-from the probes function objects (postProcessing/{vertical,horizontal}Centreline/0/velocity.dat,
-their last row), against Ghia, Ghia & Shin (1982), Tables I and II (refdata/). The Reynolds
-number is U L / nu with U = 1 m/s, L = 1 m and nu from constant/fluidProperties. Writes
+from the probes function objects (postProcessing/{vertical,horizontal}Centreline/<time>/
+velocity.dat, every start time of a restarted run: their last row), against Ghia, Ghia & Shin
+(1982), Tables I and II (refdata/). The Reynolds number is U L / nu with U = 1 m/s, L = 1 m and
+nu from constant/fluidProperties; the solver is the one system/sphDict names. Writes
 centrelines.png and prints the RMS and largest differences at Ghia's points, in % of U."""
 import os
-import re
 import sys
 
 sluice = os.environ.get("SLUICE_DIR", "../../..")
@@ -15,12 +15,15 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
 import sluicecase
+import yaml
 
-nu = float(re.search(r"^kinematicViscosity:\s*([0-9.eE+-]+)",
-                     open("constant/fluidProperties").read(), re.M).group(1))
+with open("system/sphDict") as f:
+    solver = str(yaml.safe_load(f)["solver"]).upper()
+with open("constant/fluidProperties") as f:
+    nu = float(yaml.safe_load(f)["kinematicViscosity"])
 Re = int(round(1.0 / nu))
-u = np.loadtxt("postProcessing/verticalCentreline/0/velocity.dat")
-v = np.loadtxt("postProcessing/horizontalCentreline/0/velocity.dat")
+u = sluicecase.function_object(".", "verticalCentreline", "velocity")
+v = sluicecase.function_object(".", "horizontalCentreline", "velocity")
 t = u[-1, 0]
 along = np.arange(1, (u.shape[1] - 1) // 3 + 1) / ((u.shape[1] - 1) // 3 + 1)
 uc, vc = u[-1, 1::3], v[-1, 2::3]
@@ -34,12 +37,12 @@ for axis, x, f, gx, gf, name in ((ax, along, uc, gu["y"], gu[f"u_Re{Re}"], "u"),
     print(f"Re {Re}, t = {t:g} s: {name} on the centreline, RMS {100 * np.sqrt(np.mean(d**2)):.2f} %"
           f" of U, largest {100 * np.max(np.abs(d)):.2f} % ({inside.sum()} of Ghia's points)")
     if name == "u":
-        axis.plot(f, x, "b-", label="Sluice WCSPH (probes)")
+        axis.plot(f, x, "b-", label=f"Sluice {solver} (probes)")
         axis.plot(gf, gx, "ko", mfc="none", label="Ghia et al. (1982)")
         axis.set_xlabel("u / U on x = 0.5")
         axis.set_ylabel("y / L")
     else:
-        axis.plot(x, f, "b-", label="Sluice WCSPH (probes)")
+        axis.plot(x, f, "b-", label=f"Sluice {solver} (probes)")
         axis.plot(gx, gf, "ko", mfc="none", label="Ghia et al. (1982)")
         axis.set_xlabel("x / L")
         axis.set_ylabel("v / U on y = 0.5")

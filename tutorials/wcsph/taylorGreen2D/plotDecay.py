@@ -1,10 +1,10 @@
 # SPDX-License-Identifier: Apache-2.0
-"""Taylor-Green vortex: the kinetic energy per unit mass (postProcessing/run/0/summary.dat) and
-the largest speed (the time directories) against the exact decay, refdata/analytic.py
-(taylor_green_kinetic_energy: KE = U^2/4 exp(-4 nu k^2 t), max|v| = U exp(-2 nu k^2 t)).
-Writes decay.png and prints the errors at the last time."""
+"""Taylor-Green vortex: the kinetic energy per unit mass (postProcessing/run/<time>/summary.dat,
+every start time of a restarted run, in time order) and the largest speed (the time
+directories) against the exact decay, refdata/analytic.py (taylor_green_kinetic_energy:
+KE = U^2/4 exp(-4 nu k^2 t), max|v| = U exp(-2 nu k^2 t)). The solver is the one system/sphDict
+names. Writes decay.png and prints the errors at the last time."""
 import os
-import re
 import sys
 
 sluice = os.environ.get("SLUICE_DIR", "../../..")
@@ -16,13 +16,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 import analytic
 import sluicecase
+import yaml
 
-solver = re.search(r"^solver:\s*(\w+)", open("system/sphDict").read(), re.M).group(1).upper()
-nu = float(re.search(r"^kinematicViscosity:\s*([0-9.eE+-]+)",
-                     open("constant/fluidProperties").read(), re.M).group(1))
-with open("postProcessing/run/0/summary.dat") as f:
-    names = [line.split()[1:] for line in f if line.startswith("# Time")][0]
-s = np.loadtxt("postProcessing/run/0/summary.dat")
+with open("system/sphDict") as f:
+    solver = str(yaml.safe_load(f)["solver"]).upper()
+with open("constant/fluidProperties") as f:
+    nu = float(yaml.safe_load(f)["kinematicViscosity"])
+names = [line.split() for line in sluicecase.function_object_header(".", "run", "summary")
+         if line.startswith("Time")][0]
+s = sluicecase.function_object(".", "run", "summary")
 t, ke, mass = s[:, 0], s[:, names.index("kineticEnergy")], s[:, names.index("mass")]
 ke = ke / mass
 exact, _, umax_exact = analytic.taylor_green_kinetic_energy(t, U=1.0, nu=nu, L=1.0)

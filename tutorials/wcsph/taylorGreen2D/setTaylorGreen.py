@@ -5,21 +5,21 @@ analytic.py, taylor_green_fields), the density of that pressure by the Tait equa
 c0 of constant/fluidProperties) and the mass density x dx^2, so that each particle's volume stays
 its lattice cell. U = 1 m/s, L = 1 m."""
 import os
-import re
 import sys
 
 sluice = os.environ.get("SLUICE_DIR", "../../..")
 sys.path.insert(0, os.path.join(sluice, "refdata"))
 import numpy as np
 import analytic
+import yaml
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
-props = open("constant/fluidProperties").read()
-value = lambda key: float(re.search(rf"^{key}:\s*([0-9.eE+-]+)", props, re.M).group(1))
-rho0, nu, c0 = value("density"), value("kinematicViscosity"), value("soundSpeed")
-dx = float(re.search(r"^particleSpacing:\s*([0-9.eE+-]+)", open("system/particleDict").read(),
-                     re.M).group(1))
+with open("constant/fluidProperties") as f:
+    props = yaml.safe_load(f)
+rho0, nu, c0 = (float(props[key]) for key in ("density", "kinematicViscosity", "soundSpeed"))
+with open("system/particleDict") as f:
+    dx = float(yaml.safe_load(f)["particleSpacing"])
 reader = vtkXMLPolyDataReader()
 reader.SetFileName("0/particles.vtp")
 reader.Update()
