@@ -164,6 +164,8 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(annotated.time.courantNumber, defaults.time.courantNumber);
     EXPECT_EQ(annotated.time.maxDeltaT, defaults.time.maxDeltaT);
     EXPECT_EQ(annotated.time.fixedDeltaT, defaults.time.fixedDeltaT);
+    EXPECT_EQ(annotated.time.logInterval, defaults.time.logInterval);
+    EXPECT_TRUE(annotated.section("time").has("logInterval"));
     EXPECT_EQ(annotated.integrator.type, defaults.integrator.type);
     EXPECT_EQ(annotated.integrator.arkodeMethod, defaults.integrator.arkodeMethod);
     EXPECT_EQ(annotated.integrator.arkodeAdaptive, defaults.integrator.arkodeAdaptive);
