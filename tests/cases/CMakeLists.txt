@@ -21,13 +21,14 @@ add_test(NAME case.killsAndFullDisksLoseNothing
 add_test(NAME case.logReadsAsOpenFoams COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/log/run.sh)
 add_test(NAME case.postProcessOnSavedTimes
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/postProcess/run.sh)
+add_test(NAME case.tutorialsOpenInParaView COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/paraviewView/run.sh)
 add_test(NAME case.installedPrefixAndConsumer
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView case.runFunctions
                      case.checkCase case.runWarnings case.licenceAndVersion case.geometryTutorials
                      case.splashIsRemovedNotABlowUp case.killsAndFullDisksLoseNothing
                      case.logReadsAsOpenFoams case.postProcessOnSavedTimes
-                     case.installedPrefixAndConsumer
+                     case.installedPrefixAndConsumer case.tutorialsOpenInParaView
                      PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)
