@@ -156,14 +156,16 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         // VTK allocates each block's compressed size before it reads it, and the uncompressed
         // size before it inflates it: a claim beyond the file, or beyond the machine, is a
         // damaged header, not a reason to try (under AddressSanitizer the allocation aborts
-        // instead of throwing std::bad_alloc).
-        if (first == 0) {
-            continue;
-        }
-        if (const std::string over = core::exceedsMemory(static_cast<double>(first),
-                                                         static_cast<double>(blockSize), "blocks");
+        // instead of throwing std::bad_alloc). VTK allocates a block of blockSize even for an
+        // array of no blocks (a fuzzParticleFile finding).
+        if (const std::string over =
+                core::exceedsMemory(static_cast<double>(std::max<std::uint64_t>(first, 1)),
+                                    static_cast<double>(std::max(blockSize, lastSize)), "blocks");
             !over.empty()) {
             return what + " has a damaged block header: it " + over;
+        }
+        if (first == 0) {
+            continue;
         }
         std::vector<std::uint64_t> sizes(3 + first);
         if (!readWords(at, static_cast<int>(sizes.size()), sizes.data())) {

@@ -405,6 +405,23 @@ TEST(ParticleFile, AnUncompressedBlockBeyondTheMachineIsADamagedHeader) {
     }
 }
 
+// A fuzzParticleFile finding (a second 600 s run, 11092 executions): the offset of array
+// 'region:tank' one byte off (211 for 210), so its header reads as no blocks of about 1e18
+// bytes. VTK allocated the block size although there are no blocks (under ASan, an abort).
+TEST(ParticleFile, AShiftedOffsetIsADamagedHeaderNotAnAllocation) {
+    const std::filesystem::path file =
+        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/shiftedOffset.vtp";
+    try {
+        io::readParticleFile<2>(file);
+        ADD_FAILURE() << "the damaged file was read";
+    } catch (const core::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("the data of array 'region:tank' has a damaged "
+                                             "block header: it needs about"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 // A fuzzParticleFile finding: a field array of type "Int32g". VTK 9.1 makes no array for a type
 // it does not know and then dereferences it (vtkXMLReader::ReadXMLInformation): SIGSEGV in
 // every build. Every array's type name is checked first.
