@@ -33,7 +33,7 @@ std::optional<TimeDirectory> latestTime(const std::filesystem::path& caseDir);
 /// The time directories of `all` that OpenFOAM's -time and -latestTime select: `ranges` is a
 /// comma-separated list of times and ranges ("0.1", "0.2:0.5", ":0.3", "0.4:", bounds
 /// included), empty for every time; `latestOnly` keeps the newest of those. A time matches a
-/// directory within 1e-9 of it (relative). std::invalid_argument names a malformed list.
+/// directory within 1e-9 of it (relative above 1 s). std::invalid_argument names a malformed list.
 std::vector<TimeDirectory> selectTimes(const std::vector<TimeDirectory>& all,
                                        const std::string& ranges, bool latestOnly);
 

@@ -72,8 +72,8 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
     const char* encoding = appended != nullptr ? appended->GetAttribute("encoding") : nullptr;
     const bool base64 = encoding != nullptr && std::string(encoding) == "base64";
     // The first `count` header words of an array's data at `at` (base64: decoded by VTK).
-    const auto readWords = [&](vtkTypeInt64 at, int count, std::uint64_t* words) {
-        const std::size_t bytes = static_cast<std::size_t>(count * word);
+    const auto readWords = [&](vtkTypeInt64 at, std::size_t count, std::uint64_t* words) {
+        const std::size_t bytes = count * static_cast<std::size_t>(word);
         std::vector<unsigned char> raw(bytes);
         const std::size_t stored = base64 ? (bytes + 2) / 3 * 4 : bytes;
         std::vector<unsigned char> text(stored);
@@ -93,10 +93,11 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         } else {
             raw = text;
         }
-        for (int w = 0; w < count; ++w) {
+        for (std::size_t w = 0; w < count; ++w) {
             words[w] = 0;
             for (int b = word - 1; b >= 0; --b) {
-                words[w] = (words[w] << 8) | raw[static_cast<std::size_t>(w * word + b)];
+                words[w] = (words[w] << 8) |
+                           raw[w * static_cast<std::size_t>(word) + static_cast<std::size_t>(b)];
             }
         }
         return true;
@@ -145,7 +146,7 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         const std::uint64_t blockSize = head[1];
         const std::uint64_t lastSize = head[2];
         const auto left = static_cast<std::uint64_t>(size - at) / static_cast<std::uint64_t>(word);
-        if (first > left) {
+        if (left < 3 || first > left - 3) { // the header's own words: 3 and one per block
             return what + " claims " + std::to_string(first) +
                    " compressed blocks, more than the file holds";
         }
@@ -168,11 +169,12 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             continue;
         }
         std::vector<std::uint64_t> sizes(3 + first);
-        if (!readWords(at, static_cast<int>(sizes.size()), sizes.data())) {
+        if (!readWords(at, sizes.size(), sizes.data())) {
             return what + " lies beyond the end of the file";
         }
         std::uint64_t total = 0;
-        for (std::size_t b = 3; b < sizes.size(); ++b) {
+        for (std::size_t b = 3; b < sizes.size() && total <= static_cast<std::uint64_t>(size);
+             ++b) {
             total += std::min<std::uint64_t>(sizes[b], static_cast<std::uint64_t>(size));
         }
         if (total > static_cast<std::uint64_t>(size - at)) {

@@ -160,6 +160,7 @@ void FunctionObjects<Dim>::openForPostProcess(const std::string& name, const fs:
         fs::remove_all(out);
     }
     openFiles(entries_.front(), out, append);
+    entries_.front().evaluated = append; // its warnings came with the first time processed
 }
 
 template <int Dim>

@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
             }
             std::cout << "\nWrote " << times.size() << " row" << (times.size() == 1 ? "" : "s")
                       << " of " << *function << " to postProcessing/" << *function << "/"
-                      << times.front().name << "/\nEnd\n";
+                      << core::timeName(times.front().value) << "/\nEnd\n";
             return 0;
         },
         {{"-func", "<name>", "the function object (a name under functions: of system/sphDict)"},

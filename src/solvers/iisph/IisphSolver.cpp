@@ -78,7 +78,11 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
         // fluid's fields unchanged. The first step lists anew, as after a write.
         search_.findNeighbours(set_.position, set_.kind);
         computePairKernels(set_, search_, W_, pairKernels_);
-        iisph::prepareWallExtrapolation(set_, search_, pairKernels_, gravity_, walls_);
+        if (motions_) {
+            motions_->acceleration(set_, time_, wallAcceleration_);
+        }
+        iisph::prepareWallExtrapolation(set_, search_, pairKernels_, gravity_, walls_,
+                                        motions_ ? &wallAcceleration_ : nullptr);
         iisph::extrapolateWallPressure(set_, search_, pairKernels_, walls_, set_.pressure);
         computeNonPressureAcceleration();
         wroteState_ = true;

@@ -22,7 +22,7 @@ for c in applications data development; do
     check "cmake --install --component $c" '[ $? -eq 0 ]'
 done
 mv "$work/prefix" "$work/moved"
-check "the moved prefix has bin, etc, tutorials, doc, include, lib/cmake/Sluice" 'for d in bin etc tutorials doc include/sluice lib/cmake/Sluice; do [ -d "$work/moved/$d" ] || exit 1; done'
+check "the moved prefix has bin, etc, tutorials, doc, include, lib/cmake/Sluice" '( for d in bin etc tutorials doc include/sluice lib/cmake/Sluice; do [ -d "$work/moved/$d" ] || exit 1; done )'
 
 # A clean environment: only the moved prefix's etc/bashrc, no source tree on PATH.
 env -i HOME="$work" PATH=/usr/bin:/bin bash -c '

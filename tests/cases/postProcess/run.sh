@@ -7,7 +7,8 @@
 # times, the same values: the solver is set up on each time's state as a restart from it is,
 # and a restart is bitwise). -time 0.008:0.012 writes two rows into postProcessing/<name>/0.008/,
 # -latestTime one at 0.016; an unknown -func names the ones there are, a malformed -time says
-# what is expected, both exit 1. listTimes prints the times after 0, -rm removes the selected
+# what is expected, both exit 1. The function objects change nothing of the run (the same
+# particles without them, bit for bit). listTimes prints the times after 0, -rm removes the selected
 # ones and rewrites the .pvd, and a run from latestTime then continues from what is left.
 set -uo pipefail
 src="${SLUICE_DIR:?}"
@@ -52,6 +53,18 @@ for solver in wcsph iisph; do
     check "$solver -time 0.008:0.012: rows at 0.008 and 0.012 in front/0.008/" '[ "$(rows "$c/postProcessing/front/0.008/front.dat" | awk "{ print \$1 }" | tr "\n" " ")" = "0.008 0.012 " ] && diff <(rows "$c/postProcessing/front/0.008/front.dat") <(rows "$c/runTime/front/0/front.dat" | sed -n "3,4p") > /dev/null'
     (cd "$c" && postProcess -func front -latestTime > log.latest 2>&1)
     check "$solver -latestTime: the row at 0.016 in front/0.016/" '[ "$(rows "$c/postProcessing/front/0.016/front.dat")" = "$(rows "$c/runTime/front/0/front.dat" | tail -n 1)" ]'
+done
+
+# The start row's preparation (IISPH: the walls' pressure and no-slip velocity at the start)
+# changes nothing of the run: without function objects it writes the same particles, bit for bit.
+for solver in wcsph iisph; do
+    c="$work/$solver-nofunctions"
+    cp -r "$src/tutorials/$solver/damBreak2D" "$c"
+    (cd "$c" && ./Allclean > /dev/null && particleGen > /dev/null)
+    sed -i "s/^  endTime: .*/  endTime: 0.016/; s/^  writeInterval: .*/  writeInterval: 0.004/" "$c/system/sphDict"
+    sed -i '/^functions:/,$d' "$c/system/sphDict"
+    (cd "$c" && "${solver}Solver" > log.run 2>&1)
+    check "$solver: the run with function objects writes the particles of the run without, bit for bit" 'cmp -s "$c/0.016/particles.vtp" "$work/$solver/0.016/particles.vtp"'
 done
 
 c="$work/wcsph"
