@@ -124,7 +124,9 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         }
         const char* format = e->GetAttribute("format");
         vtkTypeInt64 offset = 0;
-        if (format == nullptr || std::string(format) != "appended" ||
+        // An array with an offset and no format is read as appended too (a fuzzParticleFile
+        // finding: its header claimed 3e13 blocks, which VTK allocated a size for).
+        if ((format != nullptr && std::string(format) != "appended") ||
             !e->GetScalarAttribute("offset", offset)) {
             continue;
         }

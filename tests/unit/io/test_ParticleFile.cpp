@@ -422,6 +422,22 @@ TEST(ParticleFile, AShiftedOffsetIsADamagedHeaderNotAnAllocation) {
     }
 }
 
+// A fuzzParticleFile finding (a third 600 s run, 59399 executions): a string array with an
+// offset and no format attribute, which VTK reads as appended data; its header claimed about
+// 3e13 blocks and VTK sized a vector for them (under ASan, an abort). It is checked as
+// appended.
+TEST(ParticleFile, AnArrayWithoutAFormatIsCheckedAsAppended) {
+    const std::filesystem::path file =
+        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/arrayWithoutFormat.vtp";
+    try {
+        io::readParticleFile<2>(file);
+        ADD_FAILURE() << "the damaged file was read";
+    } catch (const core::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("the data of array 'Slappended' "), std::string::npos)
+            << e.what();
+    }
+}
+
 // A fuzzParticleFile finding: a field array of type "Int32g". VTK 9.1 makes no array for a type
 // it does not know and then dereferences it (vtkXMLReader::ReadXMLInformation): SIGSEGV in
 // every build. Every array's type name is checked first.
