@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "core/InputError.hpp"
+#include "integration/Integrators.hpp"
 #include "io/FluidProperties.hpp"
 #include "io/SphDict.hpp"
+#include "kernels/Kernels.hpp"
+#include "models/corrections/DensityDiffusion.hpp"
+#include "models/corrections/ParticleShifting.hpp"
+#include "models/eos/EquationsOfState.hpp"
 #include "models/viscosity/ViscosityModels.hpp"
 
 #include <gtest/gtest.h>
@@ -180,4 +185,49 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(fluid.kinematicViscosity, fluidDefaults.kinematicViscosity);
     EXPECT_EQ(fluid.soundSpeed, fluidDefaults.soundSpeed);
     EXPECT_EQ(fluid.gravity, fluidDefaults.gravity);
+}
+
+// etc/caseDicts/sphDict names every model of every catalogue and every key a model reads of its
+// sub-dictionary (issue 18, item 6), as a value or in a comment: a model added to a catalogue
+// with keys the annotated dictionary does not mention fails here.
+TEST(CaseDicts, TheAnnotatedSphDictNamesEveryModelAndItsKeys) {
+    std::ifstream in(SLUICE_SOURCE_DIR "/etc/caseDicts/sphDict");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    ASSERT_FALSE(text.empty());
+    const auto mentions = [&](const std::string& word) {
+        for (std::size_t at = text.find(word); at != std::string::npos;
+             at = text.find(word, at + 1)) {
+            const bool startsWord =
+                at == 0 || !std::isalnum(static_cast<unsigned char>(text[at - 1]));
+            const std::size_t end = at + word.size();
+            const bool endsWord =
+                end == text.size() || !std::isalnum(static_cast<unsigned char>(text[end]));
+            if (startsWord && endsWord) {
+                return true;
+            }
+        }
+        return false;
+    };
+    const auto check = [&]<class Catalogue>(const std::string& family) {
+        for (const auto& name : Catalogue::names()) {
+            EXPECT_TRUE(mentions(name)) << family << " model '" << name << "'";
+            const auto keys = Catalogue::visit(name, []<class M>() {
+                if constexpr (requires { M::keys(); }) {
+                    return M::keys();
+                } else {
+                    return std::vector<std::string>{};
+                }
+            });
+            for (const auto& key : keys) {
+                EXPECT_TRUE(mentions(key))
+                    << family << " model '" << name << "' key '" << key << "'";
+            }
+        }
+    };
+    check.template operator()<models::ViscosityCatalogue>("viscosity");
+    check.template operator()<models::ShiftingCatalogue>("particleShifting");
+    check.template operator()<eos::EquationOfStateCatalogue>("equationOfState");
+    check.template operator()<models::DiffusionCatalogue>("densityDiffusion");
+    check.template operator()<integration::IntegratorCatalogue>("integrator");
+    check.template operator()<kernels::KernelCatalogue<2>>("kernel");
 }
