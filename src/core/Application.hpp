@@ -12,7 +12,7 @@
 //     Time    : 19:40:01
 //     Host    : node12
 //     PID     : 4711
-//     Case    : /home/user/run/damBreak2D
+//     Case    : <the case directory, absolute>
 //     nProcs  : 1
 //     Threads : 2 (OpenMP; OMP_NUM_THREADS sets it)
 
