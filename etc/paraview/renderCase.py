@@ -172,6 +172,44 @@ def fit_camera(view, box, size, towards, up, parallel):
     return scale / dot([c - e for c, e in zip(centre, view.CameraPosition)], forward)
 
 
+def white_view(view):
+    """No axes, a white background, and no camera reset at the first render (the camera set
+    by place_camera stays)."""
+    view.OrientationAxesVisibility = 0
+    view.Background = [1, 1, 1]
+    try:
+        view.UseColorPaletteForBackground = 0
+    except AttributeError:
+        pass
+    try:
+        from paraview.simple import _DisableFirstRenderCameraReset
+        _DisableFirstRenderCameraReset()
+    except ImportError:
+        pass
+
+
+def place_camera(view, box, size, flat, case):
+    """The camera on `box`: a 2D case face on (the x-y plane, parallel projection), a 3D one
+    from the front, the right and a little above, the up axis against gravity. Returns
+    fit_camera's pixels per metre."""
+    if flat:
+        return fit_camera(view, box, size, [0, 0, 1], [0, 1, 0], parallel=True)
+    if up_axis(case) == 2:  # z up: from the front (-y)
+        return fit_camera(view, box, size, [0.8, -1.6, 0.9], [0, 0, 1], parallel=False)
+    return fit_camera(view, box, size, [0.8, 0.9, 1.6], [0, 1, 0], parallel=False)  # y up
+
+
+def shade_by_facing(shown, view):
+    """Grey walls shaded by the way each faces the camera (array facingCamera), so that the
+    floor, the back walls and an obstacle, grey alike, stand apart."""
+    ColorBy(shown, ("POINTS", "facingCamera"))
+    shade = GetColorTransferFunction("facingCamera")
+    shade.ApplyPreset("Grayscale", True)
+    shade.AutomaticRescaleRangeMode = "Never"
+    shade.RescaleTransferFunction(-0.6, 1.4)
+    shown.SetScalarBarVisibility(view, False)
+
+
 def field_range(source, field):
     """The range of field (its magnitude for a vector) over source's points; None if none."""
     source.UpdatePipeline()
@@ -305,23 +343,8 @@ def main():
 
     view = GetActiveViewOrCreate("RenderView")
     view.ViewSize = a.size
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    try:  # the camera set below stays: no reset at the first render
-        from paraview.simple import _DisableFirstRenderCameraReset
-        _DisableFirstRenderCameraReset()
-    except ImportError:
-        pass
-    if flat:  # a 2D case: look at the x-y plane
-        pixels = fit_camera(view, box, a.size, [0, 0, 1], [0, 1, 0], parallel=True)
-    elif up_axis(case) == 2:  # z up: from the front (-y), the right and a little above
-        pixels = fit_camera(view, box, a.size, [0.8, -1.6, 0.9], [0, 0, 1], parallel=False)
-    else:  # y up: from the front (+z), the right and a little above
-        pixels = fit_camera(view, box, a.size, [0.8, 0.9, 1.6], [0, 1, 0], parallel=False)
+    white_view(view)
+    pixels = place_camera(view, box, a.size, flat, case)
     point = max(1, min(15, round(0.75 * dx * pixels))) if dx else 3
 
     label = Text()
@@ -365,15 +388,7 @@ def main():
             seen.ThresholdMethod = "Above Upper Threshold"
             seen.UpperThreshold = -1e-3
             fixed_walls = [facing, walls, seen]
-            # Shaded by the way each wall faces the camera, so that the floor, the back walls
-            # and an obstacle, grey alike, stand apart.
-            shown = draw_grey(seen)
-            ColorBy(shown, ("POINTS", "facingCamera"))
-            shade = GetColorTransferFunction("facingCamera")
-            shade.ApplyPreset("Grayscale", True)
-            shade.AutomaticRescaleRangeMode = "Never"
-            shade.RescaleTransferFunction(-0.6, 1.4)
-            shown.SetScalarBarVisibility(view, False)
+            shade_by_facing(draw_grey(seen), view)
         else:
             print(f"renderCase: {times[0][1]} has no wall normals: all the walls are drawn, and "
                   f"those in front hide the fluid (--no-walls hides them)", file=sys.stderr)

@@ -39,8 +39,8 @@ import xml.etree.ElementTree as ElementTree
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))  # renderCase.py's helpers
 from renderCase import (BAR_STRIP, FLUID_ONLY, MARGIN, MOVING_ONLY, TOP_STRIP,  # noqa: E402
-                        WALL_GREY, WALLS_ONLY, fit_camera, merge, select_kind, unit, up_axis,
-                        written_times)
+                        WALL_GREY, WALLS_ONLY, merge, place_camera, select_kind,
+                        shade_by_facing, unit, white_view, written_times)
 from paraview.simple import (AnnotateTime, Calculator, ColorBy, Delete, ExtractBlock,  # noqa: E402
                              GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction,
                              GetOpacityTransferFunction, GetScalarBar, Hide, OpenDataFile,
@@ -208,23 +208,8 @@ def view_case(case, screenshot=None, size=(1280, 720), field="velocity", time=No
         size = [int(s) for s in view.ViewSize]
         if size[0] < BAR_STRIP + 2 * MARGIN + 16 or size[1] < TOP_STRIP + 2 * MARGIN + 16:
             size = [1280, 720]  # not laid out yet: the common shape
-    view.OrientationAxesVisibility = 0
-    view.Background = [1, 1, 1]
-    try:
-        view.UseColorPaletteForBackground = 0
-    except AttributeError:
-        pass
-    try:
-        from paraview.simple import _DisableFirstRenderCameraReset
-        _DisableFirstRenderCameraReset()
-    except ImportError:
-        pass
-    if flat:  # a 2D case: the x-y plane, face on
-        fit_camera(view, box, size, [0, 0, 1], [0, 1, 0], parallel=True)
-    elif up_axis(case) == 2:  # z up: from the front (-y), the right and a little above
-        fit_camera(view, box, size, [0.8, -1.6, 0.9], [0, 0, 1], parallel=False)
-    else:  # y up: from the front (+z), the right and a little above
-        fit_camera(view, box, size, [0.8, 0.9, 1.6], [0, 1, 0], parallel=False)
+    white_view(view)
+    place_camera(view, box, size, flat, case)
     radius = 0.5 * dx
 
     if surfaces is not None:  # the geometry of surface and polygon regions
@@ -271,15 +256,7 @@ def view_case(case, screenshot=None, size=(1280, 720), field="velocity", time=No
             front.ThresholdMethod = "Below Lower Threshold"
             front.LowerThreshold = -1e-3
             RenameSource("walls in front (hidden)", front)
-            # Shaded by the way each wall faces the camera, so that the floor, the back walls
-            # and an obstacle, grey alike, stand apart.
-            shown = show_grey(behind, view, radius, flat)
-            ColorBy(shown, ("POINTS", "facingCamera"))
-            shade = GetColorTransferFunction("facingCamera")
-            shade.ApplyPreset("Grayscale", True)
-            shade.AutomaticRescaleRangeMode = "Never"
-            shade.RescaleTransferFunction(-0.6, 1.4)
-            shown.SetScalarBarVisibility(view, False)
+            shade_by_facing(show_grey(behind, view, radius, flat), view)
             show_grey(front, view, radius, flat)
             Hide(front, view)
             moving = select_kind(particles, MOVING_ONLY)

@@ -82,10 +82,10 @@ def refdata(name):
     raise FileNotFoundError(f"reference data {name} not found in {candidates}")
 
 
-def function_object(case, name, quantity):
-    """The rows of a function object's <quantity>.dat over every segment
-    postProcessing/<name>/<startTime>/ (a restarted run writes one per start), in time order:
-    a numpy array, time in column 0. Raises FileNotFoundError when there is none."""
+def _segments(case, name, quantity):
+    """The <quantity>.dat files of postProcessing/<name>/<startTime>/ that exist, in start-time
+    order (a restarted run writes one segment per start). Raises FileNotFoundError when there is
+    none."""
     root = os.path.join(case, "postProcessing", name)
     starts = []
     if os.path.isdir(root):
@@ -94,11 +94,19 @@ def function_object(case, name, quantity):
                 starts.append((float(d), d))
             except ValueError:
                 continue
-    data = [np.loadtxt(os.path.join(root, d, quantity + ".dat"), comments="#", ndmin=2)
-            for _, d in sorted(starts) if os.path.isfile(os.path.join(root, d, quantity + ".dat"))]
-    if not data:
+    files = [os.path.join(root, d, quantity + ".dat") for _, d in sorted(starts)]
+    files = [f for f in files if os.path.isfile(f)]
+    if not files:
         raise FileNotFoundError(f"no {root}/<time>/{quantity}.dat (run the solver first)")
-    rows = np.vstack(data)
+    return files
+
+
+def function_object(case, name, quantity):
+    """The rows of a function object's <quantity>.dat over every segment
+    postProcessing/<name>/<startTime>/ (a restarted run writes one per start), in time order:
+    a numpy array, time in column 0. Raises FileNotFoundError when there is none."""
+    rows = np.vstack([np.loadtxt(f, comments="#", ndmin=2)
+                      for f in _segments(case, name, quantity)])
     return rows[np.argsort(rows[:, 0], kind="stable")]
 
 
@@ -107,22 +115,10 @@ def function_object_header(case, name, quantity):
     its first segment postProcessing/<name>/<startTime>/ (each segment starts with the same
     header): what the object measures (e.g. "Probe 0 (0.2 0.05 0)"), then "Time" and the
     column names. Raises FileNotFoundError when there is none."""
-    root = os.path.join(case, "postProcessing", name)
-    starts = []
-    if os.path.isdir(root):
-        for d in os.listdir(root):
-            try:
-                starts.append((float(d), d))
-            except ValueError:
-                continue
-    for _, d in sorted(starts):
-        path = os.path.join(root, d, quantity + ".dat")
-        if os.path.isfile(path):
-            header = []
-            with open(path) as f:
-                for line in f:
-                    if not line.startswith("#"):
-                        break
-                    header.append(line[1:].strip())
-            return header
-    raise FileNotFoundError(f"no {root}/<time>/{quantity}.dat (run the solver first)")
+    header = []
+    with open(_segments(case, name, quantity)[0]) as f:
+        for line in f:
+            if not line.startswith("#"):
+                break
+            header.append(line[1:].strip())
+    return header

@@ -61,8 +61,9 @@ public:
     /// The bounds on the step from the current state (stableTimeStep is the smallest, unless
     /// fixedDeltaT or ARKODE's error control sets it).
     virtual std::vector<TimeStepCriterion> timeStepCriteria() const = 0;
-    /// What sets stableTimeStep() now, for the log: the limiting criterion's name, or what
-    /// overrides the criteria ("fixedDeltaT", "arkodeErrorControl").
+    /// What set the last stableTimeStep(), for the log: the limiting criterion's name, or what
+    /// overrides the criteria ("fixedDeltaT", "arkodeErrorControl"). The solvers keep it from
+    /// that call; this default evaluates the criteria again.
     virtual std::string timeStepLimit() const { return limitingCriterion(timeStepCriteria()).name; }
     /// One step of size dt; afterwards time() is exactly `newTime` (which is time() + dt up to
     /// round-off, so that write times are hit exactly).

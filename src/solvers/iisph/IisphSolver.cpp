@@ -249,15 +249,19 @@ std::vector<solvers::TimeStepCriterion> IisphSolver<Dim, Kernel>::timeStepCriter
 
 template <int Dim, class Kernel>
 std::string IisphSolver<Dim, Kernel>::timeStepLimit() const {
-    return fixedDeltaT_ ? std::string("fixedDeltaT") : solvers::StepSolver::timeStepLimit();
+    return stepLimit_;
 }
 
 template <int Dim, class Kernel>
 double IisphSolver<Dim, Kernel>::stableTimeStep() const {
     if (fixedDeltaT_) {
+        stepLimit_ = "fixedDeltaT";
         return *fixedDeltaT_;
     }
-    return solvers::limitingCriterion(timeStepCriteria()).value;
+    const auto criteria = timeStepCriteria();
+    const auto& limit = solvers::limitingCriterion(criteria);
+    stepLimit_ = limit.name;
+    return limit.value;
 }
 
 template <int Dim, class Kernel>

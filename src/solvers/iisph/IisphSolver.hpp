@@ -147,6 +147,7 @@ private:
     double courant_;
     double maxDeltaT_;
     std::optional<double> fixedDeltaT_;
+    mutable std::string stepLimit_; ///< what set the last stableTimeStep(), for the log
     double time_ = 0.0;
     std::vector<io::RegionRange> regions_; ///< particleGen's regions, written with every state
     std::unique_ptr<postprocessing::FunctionObjects<Dim>> functions_; ///< system/sphDict functions

@@ -245,21 +245,17 @@ template <int Dim, class Kernel>
 double WcsphSolver<Dim, Kernel>::stableTimeStep() const {
     const double stable = physicalStableStep();
     // Adaptive ARKODE: the step its error control proposes, the stable step as a cap.
-    if (arkode_ && arkode_->adaptive() && arkodeNextStep_ > 0.0 && !fixedDeltaT_) {
-        return std::min(stable, arkodeNextStep_);
+    if (arkode_ && arkode_->adaptive() && arkodeNextStep_ > 0.0 && !fixedDeltaT_ &&
+        arkodeNextStep_ < stable) {
+        stepLimit_ = "arkodeErrorControl";
+        return arkodeNextStep_;
     }
     return stable;
 }
 
 template <int Dim, class Kernel>
 std::string WcsphSolver<Dim, Kernel>::timeStepLimit() const {
-    if (fixedDeltaT_) {
-        return "fixedDeltaT";
-    }
-    if (stableTimeStep() < physicalStableStep()) {
-        return "arkodeErrorControl";
-    }
-    return solvers::StepSolver::timeStepLimit();
+    return stepLimit_;
 }
 
 template <int Dim, class Kernel>
@@ -286,7 +282,10 @@ std::vector<solvers::TimeStepCriterion> WcsphSolver<Dim, Kernel>::timeStepCriter
 
 template <int Dim, class Kernel>
 double WcsphSolver<Dim, Kernel>::physicalStableStep() const {
-    const double dt = solvers::limitingCriterion(timeStepCriteria()).value;
+    const auto criteria = timeStepCriteria();
+    const auto& limit = solvers::limitingCriterion(criteria);
+    const double dt = limit.value;
+    stepLimit_ = fixedDeltaT_ ? std::string("fixedDeltaT") : limit.name;
     if (fixedDeltaT_) {
         if (*fixedDeltaT_ > dt && !warnedFixedStep_) {
             warnedFixedStep_ = true;

@@ -179,6 +179,7 @@ private:
     std::size_t fluidCount_ = 0;
     StageTimes stageTimes_;
     mutable bool warnedFixedStep_ = false;
+    mutable std::string stepLimit_; ///< what set the last stableTimeStep(), for the log
 };
 
 /// Builds the WCSPH solver for a case: dimension and kernel from system/sphDict.

@@ -128,6 +128,11 @@ void writeBroken(const fs::path& file, const std::string& omit, const std::strin
     ASSERT_EQ(w->Write(), 1);
 }
 
+/// A file of tests/unit/io/data/ (damaged particle files, each a fuzzParticleFile finding).
+fs::path dataFile(const std::string& name) {
+    return fs::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data" / name;
+}
+
 std::string readError(const fs::path& file) {
     try {
         io::readParticleFile<2>(file);
@@ -369,57 +374,37 @@ TEST(ParticleFile, AZeroBlockSizeIsAnInputErrorNotASignal) {
 // AddressSanitizer the allocation aborts the process. The header's claims are checked against
 // the file (compressed sizes) and the machine (uncompressed) first.
 TEST(ParticleFile, ABlockSizeBeyondTheFileIsADamagedHeader) {
-    const std::filesystem::path file =
-        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/hugeBlockSize.vtp";
-    try {
-        io::readParticleFile<2>(file);
-        ADD_FAILURE() << "the damaged file was read";
-    } catch (const core::InputError& e) {
-        const std::string message = e.what();
-        EXPECT_NE(message.find("hugeBlockSize.vtp: VTK cannot read it as XML PolyData: the data "
-                               "of array '"),
-                  std::string::npos)
-            << message;
-        EXPECT_NE(message.find("has a damaged block header: its compressed blocks claim"),
-                  std::string::npos)
-            << message;
-    }
+    const std::string message = readError(dataFile("hugeBlockSize.vtp"));
+    EXPECT_NE(message.find("hugeBlockSize.vtp: VTK cannot read it as XML PolyData: the data of "
+                           "array '"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("has a damaged block header: its compressed blocks claim"),
+              std::string::npos)
+        << message;
 }
 
 // The uncompressed side of the same: particleGen's file with the velocity's block size set to
 // 2^60 bytes (one block, its compressed size unchanged). VTK would allocate 2^60 bytes to
 // inflate it.
 TEST(ParticleFile, AnUncompressedBlockBeyondTheMachineIsADamagedHeader) {
-    const std::filesystem::path file =
-        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/hugeUncompressedBlock.vtp";
-    try {
-        io::readParticleFile<2>(file);
-        ADD_FAILURE() << "the damaged file was read";
-    } catch (const core::InputError& e) {
-        const std::string message = e.what();
-        EXPECT_NE(message.find("the data of array 'velocity' has a damaged block header: it "
-                               "needs about"),
-                  std::string::npos)
-            << message;
-        EXPECT_NE(message.find("and this machine has"), std::string::npos) << message;
-    }
+    const std::string message = readError(dataFile("hugeUncompressedBlock.vtp"));
+    EXPECT_NE(message.find("the data of array 'velocity' has a damaged block header: it needs "
+                           "about"),
+              std::string::npos)
+        << message;
+    EXPECT_NE(message.find("and this machine has"), std::string::npos) << message;
 }
 
 // A fuzzParticleFile finding (a second 600 s run, 11092 executions): the offset of array
 // 'region:tank' one byte off (211 for 210), so its header reads as no blocks of about 1e18
 // bytes. VTK allocated the block size although there are no blocks (under ASan, an abort).
 TEST(ParticleFile, AShiftedOffsetIsADamagedHeaderNotAnAllocation) {
-    const std::filesystem::path file =
-        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/shiftedOffset.vtp";
-    try {
-        io::readParticleFile<2>(file);
-        ADD_FAILURE() << "the damaged file was read";
-    } catch (const core::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("the data of array 'region:tank' has a damaged "
-                                             "block header: it needs about"),
-                  std::string::npos)
-            << e.what();
-    }
+    const std::string message = readError(dataFile("shiftedOffset.vtp"));
+    EXPECT_NE(message.find("the data of array 'region:tank' has a damaged block header: it "
+                           "needs about"),
+              std::string::npos)
+        << message;
 }
 
 // A fuzzParticleFile finding (a third 600 s run, 59399 executions): a string array with an
@@ -427,15 +412,8 @@ TEST(ParticleFile, AShiftedOffsetIsADamagedHeaderNotAnAllocation) {
 // 3e13 blocks and VTK sized a vector for them (under ASan, an abort). It is checked as
 // appended.
 TEST(ParticleFile, AnArrayWithoutAFormatIsCheckedAsAppended) {
-    const std::filesystem::path file =
-        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/arrayWithoutFormat.vtp";
-    try {
-        io::readParticleFile<2>(file);
-        ADD_FAILURE() << "the damaged file was read";
-    } catch (const core::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("the data of array 'Slappended' "), std::string::npos)
-            << e.what();
-    }
+    const std::string message = readError(dataFile("arrayWithoutFormat.vtp"));
+    EXPECT_NE(message.find("the data of array 'Slappended' "), std::string::npos) << message;
 }
 
 // A fuzzParticleFile finding: a field array of type "Int32g". VTK 9.1 makes no array for a type
