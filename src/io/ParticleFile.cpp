@@ -110,6 +110,21 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             pending.push_back(e->GetNestedElement(i));
         }
         const std::string tag = e->GetName() != nullptr ? e->GetName() : "";
+        // VTK reads every element inside these as an array, whatever its name, and dereferences
+        // the null array it makes for one without a type (a fuzzParticleFile finding: an element
+        // 'DataAry' in FieldData, SIGSEGV in vtkXMLReader::ReadXMLInformation).
+        static const std::set<std::string> arrayHolders{
+            "FieldData", "PointData", "CellData", "Points", "Verts", "Lines", "Strips", "Polys"};
+        if (arrayHolders.count(tag) != 0) {
+            for (int i = 0; i < e->GetNumberOfNestedElements(); ++i) {
+                const char* inner = e->GetNestedElement(i)->GetName();
+                const std::string innerTag = inner != nullptr ? inner : "";
+                if (innerTag != "DataArray" && innerTag != "Array") {
+                    return "element '" + innerTag + "' inside " + tag +
+                           " is no array (DataArray or Array)";
+                }
+            }
+        }
         if (tag == "DataArray" || tag == "Array") {
             // VTK 9.1 dereferences the null array it makes for an unknown type name.
             static const std::set<std::string> types{

@@ -22,13 +22,16 @@
 #include <fstream>
 #include <random>
 
+#include <unistd.h>
+
 using namespace sluice;
 namespace fs = std::filesystem;
 
 namespace {
 
 fs::path scratch(const std::string& name) {
-    const fs::path dir = fs::temp_directory_path() / ("sluice_test_io_" + name);
+    const fs::path dir =
+        fs::temp_directory_path() / ("sluice_test_io_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -414,6 +417,17 @@ TEST(ParticleFile, AShiftedOffsetIsADamagedHeaderNotAnAllocation) {
 TEST(ParticleFile, AnArrayWithoutAFormatIsCheckedAsAppended) {
     const std::string message = readError(dataFile("arrayWithoutFormat.vtp"));
     EXPECT_NE(message.find("the data of array 'Slappended' "), std::string::npos) << message;
+}
+
+// A fuzzParticleFile finding (a 30 s run of fuzz/run -seed 1): an element 'DataAry' with no
+// type attribute inside FieldData. VTK reads every element there as an array and dereferenced the
+// null it made for this one (SIGSEGV in vtkXMLReader::ReadXMLInformation). Only DataArray and
+// Array elements may stand inside FieldData, PointData, Points and the cell arrays.
+TEST(ParticleFile, AnElementThatIsNoArrayAmongTheArraysIsAnInputErrorNotASignal) {
+    const std::string message = readError(dataFile("misnamedArrayElement.vtp"));
+    EXPECT_NE(message.find("element 'DataAry' inside FieldData is no array (DataArray or Array)"),
+              std::string::npos)
+        << message;
 }
 
 // A fuzzParticleFile finding: a field array of type "Int32g". VTK 9.1 makes no array for a type
