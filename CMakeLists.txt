@@ -12,7 +12,7 @@ option(SLUICE_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(SLUICE_BUILD_BENCH "Build the benchmarks in bench/" ON)
 option(SLUICE_BUILD_VALIDATION "Build the validation tests (with SLUICE_BUILD_TESTS)" ON)
 option(SLUICE_NATIVE "Tune for this CPU (-march=native); for benchmarks only" OFF)
-option(SLUICE_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the fuzz preset)" OFF)
+option(SLUICE_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the sanitize preset)" OFF)
 
 # Every executable (applications, tests, benchmarks) lands in <build>/bin, which the case tests
 # put first on PATH; ./Allwmake installs the applications into <source>/bin.

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # Case tests: the applications run on real case directories, label "case".
-# Each runs with the freshly built executables first on PATH, and alone (RUN_SERIAL): two
-# OpenMP runs side by side on two cores spin against each other and take five times as long.
-set(SLUICE_TEST_ENV "PATH=${PROJECT_BINARY_DIR}/bin:$ENV{PATH}" "SLUICE_DIR=${PROJECT_SOURCE_DIR}")
+# Each runs with the freshly built executables first on PATH, on SLUICE_TEST_THREADS OpenMP
+# threads (tests/CMakeLists.txt), in a scratch directory of its own.
+set(SLUICE_TEST_ENV "PATH=${PROJECT_BINARY_DIR}/bin:$ENV{PATH}" "SLUICE_DIR=${PROJECT_SOURCE_DIR}"
+    ${SLUICE_TEST_OPENMP_ENV})
 
 add_test(NAME case.brokenInputs
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/brokenInputs/run.sh)
@@ -29,11 +30,25 @@ set_tests_properties(case.brokenInputs case.damBreak2D.particleGenInParaView cas
                      case.splashIsRemovedNotABlowUp case.killsAndFullDisksLoseNothing
                      case.logReadsAsOpenFoams case.postProcessOnSavedTimes
                      case.installedPrefixAndConsumer case.tutorialsOpenInParaView
-                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
+                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600
+                     PROCESSORS ${SLUICE_TEST_THREADS})
 
 add_test(NAME case.restartIsBitwise COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart/run.sh)
 add_test(NAME case.signalsAndBlowUp COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/signals/run.sh)
 add_test(NAME case.functionObjectsAcrossARestart
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/functionObjectsRestart/run.sh)
 set_tests_properties(case.restartIsBitwise case.signalsAndBlowUp case.functionObjectsAcrossARestart
-                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 RUN_SERIAL TRUE)
+                     PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600
+                     PROCESSORS ${SLUICE_TEST_THREADS})
+
+# Runs on one thread and on two, and so claims two processors.
+add_test(NAME case.threadsChangeNothing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/threads/run.sh)
+set_tests_properties(case.threadsChangeNothing PROPERTIES LABELS case ENVIRONMENT "${SLUICE_TEST_ENV}"
+                     TIMEOUT 600 PROCESSORS 2)
+
+# Tests that start an X server (Xvfb, for ParaView) take turns: xvfb-run -a picks a free display
+# number and then starts the server, and two doing so at once met at one number (ParaView aborted
+# with 'bad X server connection').
+set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
+                     case.installedPrefixAndConsumer case.tutorialsOpenInParaView
+                     PROPERTIES RESOURCE_LOCK xvfb)

@@ -7,7 +7,8 @@ function(sluice_unit_test library)
     add_executable(${target} ${ARGN})
     target_link_libraries(${target} PRIVATE sluice::${library} GTest::gtest_main)
     sluice_set_warnings(${target})
-    gtest_discover_tests(${target} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${target} PROPERTIES LABELS unit ENVIRONMENT ${SLUICE_TEST_OPENMP_ENV}
+                         PROCESSORS ${SLUICE_TEST_THREADS} DISCOVERY_TIMEOUT 60)
 endfunction()
 
 add_subdirectory(core)

@@ -21,6 +21,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 namespace sluice::validation {
 
 /// A number in full, for a YAML value (std::to_string keeps 6 decimals: 1.25e-5 -> 0.000013).
@@ -32,11 +34,18 @@ inline std::string exact(double x) {
 
 namespace fs = std::filesystem;
 
+/// <tmp>/sluice_validation_<name>_<pid>: a directory of this test's own, apart from any other
+/// test's that ctest -j runs beside it.
+inline fs::path scratchDirectory(const std::string& name) {
+    return fs::temp_directory_path() /
+           ("sluice_validation_" + name + "_" + std::to_string(::getpid()));
+}
+
 class ValidationCase {
 public:
     /// Copies tutorials/<tutorial> (system/ and constant/) into a fresh scratch directory.
     ValidationCase(const std::string& tutorial, const std::string& name)
-        : dir_(fs::temp_directory_path() / ("sluice_validation_" + name)) {
+        : dir_(scratchDirectory(name)) {
         fs::remove_all(dir_);
         fs::create_directories(dir_);
         const fs::path source = fs::path(SLUICE_SOURCE_DIR) / "tutorials" / tutorial;
@@ -45,7 +54,7 @@ public:
     }
     /// A case from the text of its files ({"system/sphDict", "..."}, ...).
     ValidationCase(const std::string& name, const std::map<std::string, std::string>& files)
-        : dir_(fs::temp_directory_path() / ("sluice_validation_" + name)) {
+        : dir_(scratchDirectory(name)) {
         fs::remove_all(dir_);
         for (const auto& [file, text] : files) {
             fs::create_directories((dir_ / file).parent_path());

@@ -12,8 +12,13 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace sluice::validation {
 
@@ -25,9 +30,16 @@ inline std::filesystem::path resultsDir(const std::string& caseName) {
     return dir;
 }
 
-/// Sets one figure of a case (a later value of the same name replaces the earlier row).
+/// Sets one figure of a case (a later value of the same name replaces the earlier row). Tests
+/// of one case that ctest -j runs side by side share its figures.csv: each holds an exclusive
+/// lock on figures.csv.lock while it reads and rewrites the file, and the new file replaces the
+/// old in one rename.
 inline void recordFigure(const std::string& caseName, const std::string& figure, double value) {
     const auto file = resultsDir(caseName) / "figures.csv";
+    const int lock = ::open((file.string() + ".lock").c_str(), O_CREAT | O_RDWR, 0644);
+    if (lock < 0 || ::flock(lock, LOCK_EX) != 0) {
+        throw std::runtime_error("cannot lock " + file.string() + ".lock");
+    }
     std::vector<std::string> rows;
     {
         std::ifstream in(file);
@@ -41,11 +53,16 @@ inline void recordFigure(const std::string& caseName, const std::string& figure,
     char number[32];
     std::snprintf(number, sizeof number, "%.6g", value);
     rows.push_back(figure + "," + number);
-    std::ofstream out(file);
-    out << "figure,value\n";
-    for (const auto& r : rows) {
-        out << r << "\n";
+    const auto staging = file.string() + "." + std::to_string(::getpid());
+    {
+        std::ofstream out(staging);
+        out << "figure,value\n";
+        for (const auto& r : rows) {
+            out << r << "\n";
+        }
     }
+    std::filesystem::rename(staging, file);
+    ::close(lock); // releases the lock
 }
 
 /// Writes a table (a curve) of a case: columns named in `header`, one row a vector of numbers.

@@ -40,7 +40,15 @@ check "a tutorial from the moved prefix runs with its bin/ (Allrun: particleGen,
 [ "$fail" -eq 0 ] || cat "$work/tutorial.log"
 check "Allclean leaves exactly the tutorial's files" 'diff "$work/committed" "$work/cleaned"'
 
-cmake -S "$src/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+# The consumer is built as the installed libraries were: the build's compilers, build type and
+# its flags (in the sanitize build, clang-14 with ASan and UBSan, which the consumer links).
+cache() { sed -n "s/^$1:[A-Z]*=//p" "$build/CMakeCache.txt"; }
+type=$(cache CMAKE_BUILD_TYPE)
+TYPE=${type^^}
+cmake -S "$src/tests/consumer" -B "$work/consumer" -G Ninja -DCMAKE_BUILD_TYPE="$type" \
+      -DCMAKE_C_COMPILER="$(cache CMAKE_C_COMPILER)" -DCMAKE_CXX_COMPILER="$(cache CMAKE_CXX_COMPILER)" \
+      -DCMAKE_CXX_FLAGS_"$TYPE"="$(cache CMAKE_CXX_FLAGS_"$TYPE")" \
+      -DCMAKE_EXE_LINKER_FLAGS_"$TYPE"="$(cache CMAKE_EXE_LINKER_FLAGS_"$TYPE")" \
       -DCMAKE_PREFIX_PATH="$work/moved" > "$work/consumer.log" 2>&1 &&
     cmake --build "$work/consumer" >> "$work/consumer.log" 2>&1
 check "a downstream project builds with find_package(Sluice) from the moved prefix" '[ $? -eq 0 ]'

@@ -25,6 +25,8 @@
 #include <numbers>
 #include <set>
 
+#include <unistd.h>
+
 using namespace sluice;
 namespace fs = std::filesystem;
 
@@ -34,7 +36,8 @@ namespace {
 class GeometryCase {
 public:
     explicit GeometryCase(const std::string& name)
-        : dir_(fs::temp_directory_path() / ("sluice_geometry_" + name)) {
+        : dir_(fs::temp_directory_path() /
+               ("sluice_geometry_" + name + "_" + std::to_string(::getpid()))) {
         fs::remove_all(dir_);
         fs::create_directories(dir_ / "constant" / "geometry");
         fs::create_directories(dir_ / "system");

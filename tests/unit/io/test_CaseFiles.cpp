@@ -14,12 +14,15 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 using namespace sluice;
 namespace fs = std::filesystem;
 
 namespace {
 fs::path writeFile(const std::string& name, const std::string& text) {
-    const fs::path file = fs::temp_directory_path() / ("sluice_test_" + name);
+    const fs::path file =
+        fs::temp_directory_path() / ("sluice_test_" + name + "_" + std::to_string(::getpid()));
     std::ofstream(file) << text;
     return file;
 }

@@ -13,6 +13,8 @@
 #include <fstream>
 #include <string>
 
+#include <unistd.h>
+
 using namespace sluice;
 using Vec2 = Eigen::Vector2d;
 using Outflow2 = solvers::Outflow<2>;
@@ -35,7 +37,8 @@ particles::ParticleSet<2> tank() {
 }
 
 std::filesystem::path scratchCase(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("sluiceOutflow_" + name);
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("sluiceOutflow_" + name + "_" + std::to_string(::getpid()));
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir;
