@@ -52,3 +52,9 @@ set_tests_properties(case.threadsChangeNothing PROPERTIES LABELS case ENVIRONMEN
 set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
                      case.installedPrefixAndConsumer case.tutorialsOpenInParaView
                      PROPERTIES RESOURCE_LOCK xvfb)
+# The tests of what ParaView (Debian's, not built here) makes of the cases carry the label
+# paraview too: etc/sanitize leaves them out, since in two of three runs of the sanitize build's
+# case tests ParaView could not connect to its Xvfb ('bad X server connection', three displays
+# in a row), which no release run has shown; the cause is not found yet.
+set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
+                     case.tutorialsOpenInParaView PROPERTIES LABELS "case;paraview")
