@@ -138,6 +138,14 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             }
         }
         const char* format = e->GetAttribute("format");
+        // VTK knows three formats; it read an array of format 'appen$ed' (a fuzzParticleFile
+        // finding) past the checks below, which look at appended data only.
+        if (format != nullptr && std::string(format) != "appended" &&
+            std::string(format) != "binary" && std::string(format) != "ascii") {
+            const char* name = e->GetAttribute("Name");
+            return std::string("array '") + (name ? name : "?") + "' has format '" + format +
+                   "', which is none of VTK's (ascii, binary, appended)";
+        }
         vtkTypeInt64 offset = 0;
         // An array with an offset and no format is read as appended too (a fuzzParticleFile
         // finding: its header claimed 3e13 blocks, which VTK allocated a size for).

@@ -419,6 +419,19 @@ TEST(ParticleFile, AnArrayWithoutAFormatIsCheckedAsAppended) {
     EXPECT_NE(message.find("the data of array 'Slappended' "), std::string::npos) << message;
 }
 
+// A fuzzParticleFile finding (a 600 s run, after 1165 executions): an array of format
+// 'appen$ed', among other changes. The header checks look at appended arrays only, and VTK then
+// sized a vector for a compression header's claim of 1.3e17 blocks (under ASan, an abort; in a
+// release build a std::bad_alloc, which became a vaguer error). A format VTK does not know is
+// refused first.
+TEST(ParticleFile, AFormatVtkDoesNotKnowIsAnInputError) {
+    const std::string message = readError(dataFile("unknownFormat.vtp"));
+    EXPECT_NE(message.find("has format 'appen$ed', which is none of VTK's (ascii, binary, "
+                           "appended)"),
+              std::string::npos)
+        << message;
+}
+
 // A fuzzParticleFile finding (a 30 s run of fuzz/run -seed 1): an element 'DataAry' with no
 // type attribute inside FieldData. VTK reads every element there as an array and dereferenced the
 // null it made for this one (SIGSEGV in vtkXMLReader::ReadXMLInformation). Only DataArray and
