@@ -13,21 +13,8 @@ src="${SLUICE_DIR:?}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
-prepare() { # prepare DIR ENDTIME EXTRA-YAML (the word IMPLICIT: viscosity.solution implicit)
-    # The tutorial is $tutorial (damBreak2D unless set), its fields set by $setFields if given.
-    cp -r "$src/tutorials/$solver/${tutorial:-damBreak2D}" "$1"
-    (cd "$1" && ./Allclean >/dev/null && particleGen >/dev/null)
-    if [ -n "${setFields:-}" ]; then
-        (cd "$1" && /usr/bin/python3 "$src/$setFields" >/dev/null)
-    fi
-    sed -i "s/^  endTime: .*/  endTime: $2/; s/^  writeInterval: .*/  writeInterval: 0.004/" "$1/system/sphDict"
-    if [ "$3" = IMPLICIT ]; then
-        sed -i "s/^  solution: explicit/  solution: implicit/" "$1/system/sphDict"
-        grep -q "solution: implicit" "$1/system/sphDict" || { echo "FAILED: no viscosity.solution to set"; exit 1; }
-    else
-        printf '%s\n' "$3" >> "$1/system/sphDict"
-    fi
-}
+. "$(dirname "$(readlink -f "$0")")/../prepareCase.sh"
+prepare() { prepareCase "$1" "$2" 0.004 "$3"; } # prepare DIR ENDTIME EXTRA-YAML
 
 check() { # check SOLVER NAME EXTRA-YAML
     local solver=$1

@@ -10,29 +10,17 @@ set -euo pipefail
 src="${SLUICE_DIR:?}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+. "$(dirname "$(readlink -f "$0")")/../prepareCase.sh"
 
 passed=0
-check() { # check SOLVER NAME EXTRA-YAML (the word IMPLICIT: viscosity.solution implicit)
+check() { # check SOLVER NAME EXTRA-YAML (as prepareCase takes it)
     local solver=$1 name=$2 extra=$3 threads
     # About 260 steps of each solver: IISPH's steps are ten times WCSPH's.
     local half=0.004 end=0.008
     [ "$solver" = wcsph ] || { half=0.02; end=0.04; }
     for threads in 1 2; do
         local dir="$work/$solver-$name-$threads"
-        cp -r "$src/tutorials/$solver/${tutorial:-damBreak2D}" "$dir"
-        (cd "$dir" && ./Allclean >/dev/null && particleGen >/dev/null)
-        if [ -n "${setFields:-}" ]; then
-            (cd "$dir" && /usr/bin/python3 "$src/$setFields" >/dev/null)
-        fi
-        sed -i "s/^  endTime: .*/  endTime: $end/; s/^  writeInterval: .*/  writeInterval: $half/" \
-            "$dir/system/sphDict"
-        if [ "$extra" = IMPLICIT ]; then
-            sed -i "s/^  solution: explicit/  solution: implicit/" "$dir/system/sphDict"
-            grep -q "solution: implicit" "$dir/system/sphDict" ||
-                { echo "FAILED $name: no viscosity.solution to set"; exit 1; }
-        else
-            printf '%s\n' "$extra" >> "$dir/system/sphDict"
-        fi
+        prepareCase "$dir" "$end" "$half" "$extra"
         (cd "$dir" && OMP_NUM_THREADS=$threads ${solver}Solver > log 2>&1) ||
             { echo "FAILED $name: the run on $threads threads failed:"; tail -5 "$dir/log"; exit 1; }
         grep -q "^Threads : $threads " "$dir/log" ||
