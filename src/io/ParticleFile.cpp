@@ -175,9 +175,15 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             return what + " claims " + std::to_string(first) +
                    " compressed blocks, more than the file holds";
         }
-        if (first > 0 && (blockSize == 0 || lastSize > blockSize)) {
-            return what + " has a damaged block header (block size " + std::to_string(blockSize) +
-                   ", last block " + std::to_string(lastSize) + ")";
+        // VTK 9.1 takes the data's size to be blocks x blockSize, less blockSize, plus the last
+        // block's size when that is not 0; for no blocks and a last block of some bytes that
+        // wraps round to about 2^64, and it reads block 0 of none (a fuzzParticleFile finding:
+        // SIGSEGV in vtkXMLDataParser::ReadBlock).
+        if ((first > 0 && (blockSize == 0 || lastSize > blockSize)) ||
+            (first == 0 && lastSize != 0)) {
+            return what + " has a damaged block header (" + std::to_string(first) +
+                   " blocks, block size " + std::to_string(blockSize) + ", last block " +
+                   std::to_string(lastSize) + ")";
         }
         // VTK allocates each block's compressed size before it reads it, and the uncompressed
         // size before it inflates it: a claim beyond the file, or beyond the machine, is a

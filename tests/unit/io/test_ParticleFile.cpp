@@ -365,7 +365,7 @@ TEST(ParticleFile, AZeroBlockSizeIsAnInputErrorNotASignal) {
         ADD_FAILURE() << "the damaged file was read";
     } catch (const core::InputError& e) {
         EXPECT_NE(std::string(e.what()).find("the data of array 'offsets' has a damaged block "
-                                             "header (block size 0"),
+                                             "header (0 blocks, block size 0, last block 32768)"),
                   std::string::npos)
             << e.what();
     }
@@ -401,9 +401,20 @@ TEST(ParticleFile, AnUncompressedBlockBeyondTheMachineIsADamagedHeader) {
 
 // A fuzzParticleFile finding (a second 600 s run, 11092 executions): the offset of array
 // 'region:tank' one byte off (211 for 210), so its header reads as no blocks of about 1e18
-// bytes. VTK allocated the block size although there are no blocks (under ASan, an abort).
+// bytes (and a last block of 1.3e18). VTK allocated the block size although there are no
+// blocks (under ASan, an abort). Since a header of no blocks must have an empty last block, this
+// one is refused for that; noBlocksOfHugeSize.vtp keeps the allocation's case: no blocks of
+// 2^60 bytes and an empty last block.
 TEST(ParticleFile, AShiftedOffsetIsADamagedHeaderNotAnAllocation) {
     const std::string message = readError(dataFile("shiftedOffset.vtp"));
+    EXPECT_NE(message.find("the data of array 'region:tank' has a damaged block header (0 blocks, "
+                           "block size 1152921504606847104, last block 1297036692682702848)"),
+              std::string::npos)
+        << message;
+}
+
+TEST(ParticleFile, NoBlocksOfAHugeSizeAreADamagedHeaderNotAnAllocation) {
+    const std::string message = readError(dataFile("noBlocksOfHugeSize.vtp"));
     EXPECT_NE(message.find("the data of array 'region:tank' has a damaged block header: it "
                            "needs about"),
               std::string::npos)
@@ -458,4 +469,17 @@ TEST(ParticleFile, AnUnknownArrayTypeIsAnInputErrorNotASignal) {
                   std::string::npos)
             << e.what();
     }
+}
+
+// A fuzzParticleFile finding (fuzz/run -seed 1 30 on a fresh clone, 663 executions): the header
+// of array 'region:tank' says no blocks and a last block of 16 bytes. VTK 9.1 takes the data's
+// size as blocks x blockSize - blockSize + lastSize, which wraps round to about 2^64 for no
+// blocks, and read block 0 of none (SIGSEGV in vtkXMLDataParser::ReadBlock). A header of no
+// blocks must also have an empty last block.
+TEST(ParticleFile, NoBlocksButALastBlockIsADamagedHeaderNotASignal) {
+    const std::string message = readError(dataFile("noBlocksButALastBlock.vtp"));
+    EXPECT_NE(message.find("the data of array 'region:tank' has a damaged block header (0 "
+                           "blocks, block size 32768, last block 16)"),
+              std::string::npos)
+        << message;
 }
