@@ -14,6 +14,8 @@
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
+#include <vtkLZ4DataCompressor.h>
+#include <vtkLZMADataCompressor.h>
 #include <vtkLogger.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -26,6 +28,7 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkZLibDataCompressor.h>
 
 #include <algorithm>
 #include <cmath>
@@ -51,6 +54,9 @@ namespace {
 /// with a compressor, [blocks, blockSize, lastBlockSize, compressed sizes...] (blocks within the
 /// file, block size not 0, the uncompressed blocks within the machine's memory); without one, the
 /// array's byte count; words of header_type (UInt32 or UInt64), little-endian as written.
+/// A string array's appended data, once its header has passed, is read through the same parser
+/// and may hold no more strings than the array's values: VTK 9.1 stores every string of the
+/// data it reads, beyond the array's end (a fuzzParticleFile finding).
 std::string appendedHeaderDamage(const std::filesystem::path& file) {
     vtkNew<vtkXMLDataParser> parser;
     parser->SetFileName(file.c_str());
@@ -65,7 +71,22 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
     }
     const char* headerType = root->GetAttribute("header_type");
     const int word = headerType != nullptr && std::string(headerType) == "UInt64" ? 8 : 4;
-    const bool compressed = root->GetAttribute("compressor") != nullptr;
+    const char* compressor = root->GetAttribute("compressor");
+    const bool compressed = compressor != nullptr;
+    // The parser reads a string array's data as VTK's reader will, with the header words, byte
+    // order and encoding it took from the file, and the file's compressor (VTK's three; with
+    // another the reader refuses the file itself).
+    std::ifstream dataStream(file, std::ios::binary);
+    parser->SetStream(&dataStream);
+    vtkSmartPointer<vtkDataCompressor> decompressor;
+    if (compressed && std::string(compressor) == "vtkZLibDataCompressor") {
+        decompressor = vtkSmartPointer<vtkZLibDataCompressor>::New();
+    } else if (compressed && std::string(compressor) == "vtkLZ4DataCompressor") {
+        decompressor = vtkSmartPointer<vtkLZ4DataCompressor>::New();
+    } else if (compressed && std::string(compressor) == "vtkLZMADataCompressor") {
+        decompressor = vtkSmartPointer<vtkLZMADataCompressor>::New();
+    }
+    parser->SetCompressor(decompressor);
     const auto size = static_cast<vtkTypeInt64>(std::filesystem::file_size(file));
     std::ifstream in(file, std::ios::binary);
     vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
@@ -125,12 +146,12 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
                 }
             }
         }
+        const char* type = e->GetAttribute("type");
         if (tag == "DataArray" || tag == "Array") {
             // VTK 9.1 dereferences the null array it makes for an unknown type name.
             static const std::set<std::string> types{
                 "Int8",   "UInt8",   "Int16",   "UInt16", "Int32", "UInt32", "Int64",
                 "UInt64", "Float32", "Float64", "String", "Bit",   "IdType", "Char"};
-            const char* type = e->GetAttribute("type");
             if (type == nullptr || types.count(type) == 0) {
                 const char* name = e->GetAttribute("Name");
                 return std::string("array '") + (name ? name : "?") + "' has type '" +
@@ -161,10 +182,33 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             return what + " lies beyond the end of the file";
         }
         const std::uint64_t first = head[0];
+        // The strings of a string array whose header has passed, against its values.
+        const auto stringDamage = [&](std::uint64_t bytes) -> std::string {
+            if (type == nullptr || std::string(type) != "String" || bytes == 0 ||
+                (compressed && decompressor == nullptr)) {
+                return "";
+            }
+            std::vector<char> text(bytes);
+            const std::size_t got =
+                parser->ReadAppendedData(offset, text.data(), 0, bytes, VTK_CHAR);
+            const auto strings = std::count(text.begin(), text.begin() + got, '\0');
+            vtkTypeInt64 tuples = 0, components = 1;
+            e->GetScalarAttribute("NumberOfTuples", tuples);
+            e->GetScalarAttribute("NumberOfComponents", components);
+            if (strings > tuples * components) {
+                return what + " holds " + std::to_string(strings) + " strings, more than its " +
+                       std::to_string(tuples * components) +
+                       " values (NumberOfTuples x NumberOfComponents)";
+            }
+            return "";
+        };
         if (!compressed) {
             if (first > static_cast<std::uint64_t>(size - at)) {
                 return what + " claims " + std::to_string(first) +
                        " bytes, more than the file holds";
+            }
+            if (const std::string damage = stringDamage(first); !damage.empty()) {
+                return damage;
             }
             continue;
         }
@@ -211,6 +255,11 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         if (total > static_cast<std::uint64_t>(size - at)) {
             return what + " has a damaged block header: its compressed blocks claim " +
                    std::to_string(total) + " bytes or more, more than the file holds";
+        }
+        if (const std::string damage =
+                stringDamage((first - 1) * blockSize + (lastSize != 0 ? lastSize : blockSize));
+            !damage.empty()) {
+            return damage;
         }
     }
     return "";

@@ -483,3 +483,75 @@ TEST(ParticleFile, NoBlocksButALastBlockIsADamagedHeaderNotASignal) {
               std::string::npos)
         << message;
 }
+
+// A fuzzParticleFile finding (a 600 s run, 10020 executions): string array 'regionNames' with
+// NumberOfTuples 1 over data that holds two strings. VTK 9.1 stores every string of the data it
+// reads, past the array's end (SIGSEGV in vtkXMLReader::ReadArrayValues). A string array's data
+// may hold no more strings than its values.
+TEST(ParticleFile, MoreStringsThanValuesIsAnInputErrorNotASignal) {
+    const std::string message = readError(dataFile("moreStringsThanValues.vtp"));
+    EXPECT_NE(message.find("the data of array 'regionNames' holds 2 strings, more than its 1 "
+                           "values"),
+              std::string::npos)
+        << message;
+}
+
+// Every layout VTK's writer makes (ascii, inline binary, appended raw or base64; zlib, LZ4 or no
+// compression; 32- or 64-bit headers), as ParaView's "Save Data" does, reads back the particles of
+// Sluice's own file bit for bit: the checks of the readers' inputs (the block headers, the strings
+// of a string array) pass every one of them.
+TEST(ParticleFile, EveryLayoutOfVtksWriterReadsBack) {
+    const auto dir = scratch("layouts");
+    const auto set = randomSet<3>(300);
+    io::writeParticleFile<3>(dir / "particles.vtp", set, 0.125, 0.01);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((dir / "particles.vtp").c_str());
+    reader->Update();
+    int layouts = 0;
+    for (const int mode : {vtkXMLWriter::Ascii, vtkXMLWriter::Binary, vtkXMLWriter::Appended}) {
+        for (const bool base64 : {false, true}) {
+            for (const int compressor :
+                 {vtkXMLWriter::NONE, vtkXMLWriter::ZLIB, vtkXMLWriter::LZ4}) {
+                for (const int header : {vtkXMLWriter::UInt32, vtkXMLWriter::UInt64}) {
+                    const std::string name =
+                        "m" + std::to_string(mode) + "b" + std::to_string(base64) + "c" +
+                        std::to_string(compressor) + "h" + std::to_string(header) + ".vtp";
+                    vtkNew<vtkXMLPolyDataWriter> writer;
+                    writer->SetInputData(reader->GetOutput());
+                    writer->SetFileName((dir / name).c_str());
+                    writer->SetDataMode(mode);
+                    writer->SetEncodeAppendedData(base64);
+                    writer->SetCompressorType(compressor);
+                    writer->SetHeaderType(header);
+                    ASSERT_EQ(writer->Write(), 1) << name;
+                    const auto back = io::readParticleFile<3>(dir / name);
+                    EXPECT_TRUE(bitEqual(set.position, back.particles.position)) << name;
+                    EXPECT_TRUE(bitEqual(set.velocity, back.particles.velocity)) << name;
+                    EXPECT_TRUE(bitEqual(set.id, back.particles.id)) << name;
+                    EXPECT_EQ(back.time, 0.125) << name;
+                    ++layouts;
+                    if (mode != vtkXMLWriter::Appended) {
+                        continue;
+                    }
+                    // The same file with its version string counted as no value: VTK would
+                    // store the string past the array's end.
+                    std::ifstream in(dir / name, std::ios::binary);
+                    std::string text((std::istreambuf_iterator<char>(in)),
+                                     std::istreambuf_iterator<char>());
+                    const std::string one = "Name=\"SluiceVersion\" NumberOfTuples=\"1\"";
+                    const auto at = text.find(one);
+                    ASSERT_NE(at, std::string::npos) << name;
+                    text.replace(at, one.size(), "Name=\"SluiceVersion\" NumberOfTuples=\"0\"");
+                    std::ofstream(dir / ("none" + name), std::ios::binary) << text;
+                    const std::string message = readError(dir / ("none" + name));
+                    EXPECT_NE(message.find("the data of array 'SluiceVersion' holds 1 strings, "
+                                           "more than its 0 values"),
+                              std::string::npos)
+                        << name << ": " << message;
+                }
+            }
+        }
+    }
+    EXPECT_EQ(layouts, 36);
+    fs::remove_all(dir);
+}
