@@ -109,8 +109,12 @@ for what in particles summary; do
     (cd "$d" && particleGen > /dev/null 2>&1)
     # The log goes through a pipe, so that the limit does not reach it.
     (cd "$d" && wcsphSolver 2> err | cat > log; echo "${PIPESTATUS[0]}" > status) &
+    runner=$!
     for _ in $(seq 1000); do [ -d "$d/0.015" ] && break; sleep 0.01; done
-    pid=$(pgrep -f -n "^wcsphSolver$")
+    # This run's solver, the child of its subshell: the newest wcsphSolver on the machine may be
+    # another test's (under ctest -j, case.postProcessOnSavedTimes's got this limit once).
+    pid=$(pgrep -P "$runner" -x wcsphSolver)
+    check "$what: the run's solver found" '[ -n "$pid" ]'
     if [ "$what" = particles ]; then
         limit=$(( $(stat -c %s "$d/0.015/particles.vtp") / 2 ))
         expected="particles.vtp: the disk is full or a file size limit was reached"

@@ -64,6 +64,7 @@ for solver in wcsph iisph; do
     sed -i "s/^  endTime: .*/  endTime: 0.016/; s/^  writeInterval: .*/  writeInterval: 0.004/" "$c/system/sphDict"
     sed -i '/^functions:/,$d' "$c/system/sphDict"
     (cd "$c" && "${solver}Solver" > log.run 2>&1)
+    check "$solver runs without function objects" '[ $? -eq 0 ]'
     check "$solver: the run with function objects writes the particles of the run without, bit for bit" 'cmp -s "$c/0.016/particles.vtp" "$work/$solver/0.016/particles.vtp"'
 done
 
