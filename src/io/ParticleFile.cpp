@@ -167,14 +167,20 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             return std::string("array '") + (name ? name : "?") + "' has format '" + format +
                    "', which is none of VTK's (ascii, binary, appended)";
         }
-        vtkTypeInt64 offset = 0;
-        // An array with an offset and no format is read as appended too (a fuzzParticleFile
-        // finding: its header claimed 3e13 blocks, which VTK allocated a size for).
-        if ((format != nullptr && std::string(format) != "appended") ||
-            !e->GetScalarAttribute("offset", offset)) {
+        // VTK reads an array's data as appended when it has an offset, whatever its format (a
+        // fuzzParticleFile finding: an offset and no format, whose header claimed 3e13 blocks,
+        // which VTK allocated a size for), and from offset 0 when the offset is no number (one
+        // more: offset ';1', which read another array's data as strings).
+        const char* offsetText = e->GetAttribute("offset");
+        if ((tag != "DataArray" && tag != "Array") || offsetText == nullptr) {
             continue;
         }
         const char* name = e->GetAttribute("Name");
+        vtkTypeInt64 offset = 0;
+        if (!e->GetScalarAttribute("offset", offset)) {
+            return std::string("array '") + (name ? name : "?") + "' has offset '" + offsetText +
+                   "', which is no number";
+        }
         const std::string what = std::string("the data of array '") + (name ? name : "?") + "'";
         const vtkTypeInt64 at = start + offset;
         std::uint64_t head[3] = {0, 0, 0};

@@ -555,3 +555,14 @@ TEST(ParticleFile, EveryLayoutOfVtksWriterReadsBack) {
     EXPECT_EQ(layouts, 36);
     fs::remove_all(dir);
 }
+
+// A fuzzParticleFile finding (a 600 s run, 169 728 executions): array 'SluiceVersion' with offset
+// ';1'. VTK reads an array with an offset as appended data and, the offset being no number, from
+// offset 0, another array's data, whose bytes made more strings than the array's one value
+// (SIGSEGV in vtkXMLReader::ReadArrayValues). An offset that is no number is an input error.
+TEST(ParticleFile, AnOffsetThatIsNoNumberIsAnInputErrorNotASignal) {
+    const std::string message = readError(dataFile("offsetNoNumber.vtp"));
+    EXPECT_NE(message.find("array 'SluiceVersion' has offset ';1', which is no number"),
+              std::string::npos)
+        << message;
+}
