@@ -31,6 +31,7 @@
 #include <vtkZLibDataCompressor.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -43,21 +44,22 @@ namespace sluice::io {
 
 namespace {
 
-/// What is wrong with the file's arrays for VTK ("" when nothing): a type name VTK does not
-/// know, or a damaged size header of an appended data block.
+/// What is wrong with the file's arrays for VTK ("" when nothing): an element among the arrays
+/// that is no array, a type name or format VTK does not know, a damaged size header of an array's
+/// data, or more strings in a string array's data than it has values.
 ///
-/// The headers:
-/// VTK 9.1's XML reader divides by a compressed array's block size and trusts its block
-/// count, so a damaged header (block size 0) ends the process with SIGFPE inside VTK. VTK's
-/// own parser (vtkXMLDataParser) reads the XML and says where the appended data starts; each
-/// appended DataArray's header there is read and checked before the reader decompresses it:
+/// VTK 9.1's XML reader trusts all of these and ends the process with a signal on each (the
+/// fuzzParticleFile findings of fuzz/README.md): it divides by a compressed array's block size,
+/// allocates what its block count and sizes claim, and stores every string of the data it reads,
+/// past the array's end. VTK's own parser (vtkXMLDataParser) reads the XML and says where the
+/// appended data starts; each array's header, appended (at its offset, raw or base64) or inline
+/// binary (base64 after its start tag), is read and checked before the reader decompresses it:
 /// with a compressor, [blocks, blockSize, lastBlockSize, compressed sizes...] (blocks within the
-/// file, block size not 0, the uncompressed blocks within the machine's memory); without one, the
-/// array's byte count; words of header_type (UInt32 or UInt64), little-endian as written.
-/// A string array's appended data, once its header has passed, is read through the same parser
-/// and may hold no more strings than the array's values: VTK 9.1 stores every string of the
-/// data it reads, beyond the array's end (a fuzzParticleFile finding).
-std::string appendedHeaderDamage(const std::filesystem::path& file) {
+/// file, block size not 0, no last block without blocks, the uncompressed blocks within the
+/// machine's memory); without one, the array's byte count; words of header_type (UInt32 or
+/// UInt64), little-endian as written. A string array's data, once its header has passed, is read
+/// through the same parser, as the reader would read it (ascii too), and its strings counted.
+std::string arrayDamage(const std::filesystem::path& file) {
     vtkNew<vtkXMLDataParser> parser;
     parser->SetFileName(file.c_str());
     parser->SetIgnoreCharacterData(1);
@@ -65,10 +67,10 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         return ""; // not XML: the reader says so itself
     }
     vtkXMLDataElement* root = parser->GetRootElement();
-    const vtkTypeInt64 start = parser->GetAppendedDataPosition();
-    if (root == nullptr || start <= 0) {
+    if (root == nullptr) {
         return "";
     }
+    const vtkTypeInt64 start = parser->GetAppendedDataPosition(); // <= 0: no appended data
     const char* headerType = root->GetAttribute("header_type");
     const int word = headerType != nullptr && std::string(headerType) == "UInt64" ? 8 : 4;
     const char* compressor = root->GetAttribute("compressor");
@@ -91,9 +93,10 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
     vtkXMLDataElement* appended = root->FindNestedElementWithName("AppendedData");
     const char* encoding = appended != nullptr ? appended->GetAttribute("encoding") : nullptr;
-    const bool base64 = encoding != nullptr && std::string(encoding) == "base64";
+    const bool appendedBase64 = encoding != nullptr && std::string(encoding) == "base64";
     // The first `count` header words of an array's data at `at` (base64: decoded by VTK).
-    const auto readWords = [&](vtkTypeInt64 at, std::size_t count, std::uint64_t* words) {
+    const auto readWords = [&](vtkTypeInt64 at, bool base64, std::size_t count,
+                               std::uint64_t* words) {
         const std::size_t bytes = count * static_cast<std::size_t>(word);
         std::vector<unsigned char> raw(bytes);
         const std::size_t stored = base64 ? (bytes + 2) / 3 * 4 : bytes;
@@ -123,6 +126,19 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
         }
         return true;
     };
+    // Where an element's inline data starts, as VTK finds it: past the '>' of its start tag and
+    // the white space after it.
+    const auto inlineStart = [&](vtkXMLDataElement* e) -> vtkTypeInt64 {
+        in.seekg(e->GetXMLByteIndex());
+        char c = 0;
+        while (in.get(c) && c != '>') {
+        }
+        while (in.get(c) && std::isspace(static_cast<unsigned char>(c))) {
+        }
+        const vtkTypeInt64 at = in ? static_cast<vtkTypeInt64>(in.tellg()) - 1 : size;
+        in.clear();
+        return at;
+    };
     std::vector<vtkXMLDataElement*> pending{root};
     while (!pending.empty()) {
         vtkXMLDataElement* e = pending.back();
@@ -146,74 +162,94 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
                 }
             }
         }
-        const char* type = e->GetAttribute("type");
-        if (tag == "DataArray" || tag == "Array") {
-            // VTK 9.1 dereferences the null array it makes for an unknown type name.
-            static const std::set<std::string> types{
-                "Int8",   "UInt8",   "Int16",   "UInt16", "Int32", "UInt32", "Int64",
-                "UInt64", "Float32", "Float64", "String", "Bit",   "IdType", "Char"};
-            if (type == nullptr || types.count(type) == 0) {
-                const char* name = e->GetAttribute("Name");
-                return std::string("array '") + (name ? name : "?") + "' has type '" +
-                       (type ? type : "") + "', which is no VTK type";
-            }
-        }
-        const char* format = e->GetAttribute("format");
-        // VTK knows three formats; it read an array of format 'appen$ed' (a fuzzParticleFile
-        // finding) past the checks below, which look at appended data only.
-        if (format != nullptr && std::string(format) != "appended" &&
-            std::string(format) != "binary" && std::string(format) != "ascii") {
-            const char* name = e->GetAttribute("Name");
-            return std::string("array '") + (name ? name : "?") + "' has format '" + format +
-                   "', which is none of VTK's (ascii, binary, appended)";
-        }
-        // VTK reads an array's data as appended when it has an offset, whatever its format (a
-        // fuzzParticleFile finding: an offset and no format, whose header claimed 3e13 blocks,
-        // which VTK allocated a size for), and from offset 0 when the offset is no number (one
-        // more: offset ';1', which read another array's data as strings).
-        const char* offsetText = e->GetAttribute("offset");
-        if ((tag != "DataArray" && tag != "Array") || offsetText == nullptr) {
+        if (tag != "DataArray" && tag != "Array") {
             continue;
         }
         const char* name = e->GetAttribute("Name");
-        vtkTypeInt64 offset = 0;
-        if (!e->GetScalarAttribute("offset", offset)) {
-            return std::string("array '") + (name ? name : "?") + "' has offset '" + offsetText +
-                   "', which is no number";
+        const std::string array = std::string("array '") + (name ? name : "?") + "'";
+        // VTK 9.1 dereferences the null array it makes for an unknown type name.
+        static const std::set<std::string> types{"Int8",   "UInt8", "Int16",  "UInt16",  "Int32",
+                                                 "UInt32", "Int64", "UInt64", "Float32", "Float64",
+                                                 "String", "Bit",   "IdType", "Char"};
+        const char* type = e->GetAttribute("type");
+        if (type == nullptr || types.count(type) == 0) {
+            return array + " has type '" + (type ? type : "") + "', which is no VTK type";
         }
-        const std::string what = std::string("the data of array '") + (name ? name : "?") + "'";
-        const vtkTypeInt64 at = start + offset;
-        std::uint64_t head[3] = {0, 0, 0};
-        if (offset < 0 || !readWords(at, compressed ? 3 : 1, head)) {
-            return what + " lies beyond the end of the file";
+        const bool strings = std::string(type) == "String";
+        const char* format = e->GetAttribute("format");
+        // VTK knows three formats; it read an array of format 'appen$ed' (a fuzzParticleFile
+        // finding) past the checks below, which then looked at appended data only.
+        if (format != nullptr && std::string(format) != "appended" &&
+            std::string(format) != "binary" && std::string(format) != "ascii") {
+            return array + " has format '" + format +
+                   "', which is none of VTK's (ascii, binary, appended)";
         }
-        const std::uint64_t first = head[0];
-        // The strings of a string array whose header has passed, against its values.
-        const auto stringDamage = [&](std::uint64_t bytes) -> std::string {
-            if (type == nullptr || std::string(type) != "String" || bytes == 0 ||
-                (compressed && decompressor == nullptr)) {
+        const std::string what = "the data of " + array;
+        // The strings of a string array whose header has passed, against its values; `read`
+        // reads up to its `bytes` as the reader would.
+        const auto stringDamage = [&](std::uint64_t bytes, auto read) -> std::string {
+            if (!strings || bytes == 0 || (compressed && decompressor == nullptr)) {
                 return "";
             }
             std::vector<char> text(bytes);
-            const std::size_t got =
-                parser->ReadAppendedData(offset, text.data(), 0, bytes, VTK_CHAR);
-            const auto strings = std::count(text.begin(), text.begin() + got, '\0');
+            const std::size_t got = read(text.data(), bytes);
+            const auto count = std::count(text.begin(), text.begin() + got, '\0');
             vtkTypeInt64 tuples = 0, components = 1;
             e->GetScalarAttribute("NumberOfTuples", tuples);
             e->GetScalarAttribute("NumberOfComponents", components);
-            if (strings > tuples * components) {
-                return what + " holds " + std::to_string(strings) + " strings, more than its " +
+            if (count > tuples * components) {
+                return what + " holds " + std::to_string(count) + " strings, more than its " +
                        std::to_string(tuples * components) +
                        " values (NumberOfTuples x NumberOfComponents)";
             }
             return "";
         };
+        // VTK reads an array's data as appended when it has an offset, whatever its format (a
+        // fuzzParticleFile finding: an offset and no format, whose header claimed 3e13 blocks,
+        // which VTK allocated a size for), and from offset 0 when the offset is no number (one
+        // more: offset ';1', which read another array's data as strings); else as inline binary
+        // when its format says so, and as inline ascii otherwise.
+        const char* offsetText = e->GetAttribute("offset");
+        const bool inlineBinary =
+            offsetText == nullptr && format != nullptr && std::string(format) == "binary";
+        if (offsetText == nullptr && !inlineBinary) {
+            // Ascii: no header; a string array's values are numbers, one per character, which
+            // the reader parses into at most one byte for every two of the file.
+            const std::string damage = stringDamage(
+                static_cast<std::uint64_t>(size) / 2 + 1, [&](char* to, std::size_t n) {
+                    return parser->ReadInlineData(e, 1, to, 0, n, VTK_CHAR);
+                });
+            if (!damage.empty()) {
+                return damage;
+            }
+            continue;
+        }
+        vtkTypeInt64 offset = 0;
+        if (offsetText != nullptr && !e->GetScalarAttribute("offset", offset)) {
+            return array + " has offset '" + offsetText + "', which is no number";
+        }
+        if (offsetText != nullptr && start <= 0) {
+            return array + " has an offset, and the file has no AppendedData";
+        }
+        const vtkTypeInt64 at = inlineBinary ? inlineStart(e) : start + offset;
+        const bool base64 = inlineBinary || appendedBase64;
+        const std::string missing =
+            what + (inlineBinary ? " is cut short" : " lies beyond the end of the file");
+        const auto read = [&](char* to, std::size_t n) {
+            return inlineBinary ? parser->ReadInlineData(e, 0, to, 0, n, VTK_CHAR)
+                                : parser->ReadAppendedData(offset, to, 0, n, VTK_CHAR);
+        };
+        std::uint64_t head[3] = {0, 0, 0};
+        if (offset < 0 || !readWords(at, base64, compressed ? 3 : 1, head)) {
+            return missing;
+        }
+        const std::uint64_t first = head[0];
         if (!compressed) {
             if (first > static_cast<std::uint64_t>(size - at)) {
                 return what + " claims " + std::to_string(first) +
                        " bytes, more than the file holds";
             }
-            if (const std::string damage = stringDamage(first); !damage.empty()) {
+            if (const std::string damage = stringDamage(first, read); !damage.empty()) {
                 return damage;
             }
             continue;
@@ -250,8 +286,8 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             continue;
         }
         std::vector<std::uint64_t> sizes(3 + first);
-        if (!readWords(at, sizes.size(), sizes.data())) {
-            return what + " lies beyond the end of the file";
+        if (!readWords(at, base64, sizes.size(), sizes.data())) {
+            return missing;
         }
         std::uint64_t total = 0;
         for (std::size_t b = 3; b < sizes.size() && total <= static_cast<std::uint64_t>(size);
@@ -262,8 +298,8 @@ std::string appendedHeaderDamage(const std::filesystem::path& file) {
             return what + " has a damaged block header: its compressed blocks claim " +
                    std::to_string(total) + " bytes or more, more than the file holds";
         }
-        if (const std::string damage =
-                stringDamage((first - 1) * blockSize + (lastSize != 0 ? lastSize : blockSize));
+        if (const std::string damage = stringDamage(
+                (first - 1) * blockSize + (lastSize != 0 ? lastSize : blockSize), read);
             !damage.empty()) {
             return damage;
         }
@@ -496,7 +532,7 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
     // The header first: a claim of more points than this machine holds is refused before VTK
     // allocates for it, and a data block whose (damaged) size header asks for more memory than
     // there is ends in std::bad_alloc inside VTK, which is this file's fault, not the run's.
-    if (const std::string damage = appendedHeaderDamage(file); !damage.empty()) {
+    if (const std::string damage = arrayDamage(file); !damage.empty()) {
         throw fail("VTK cannot read it as XML PolyData: " + damage);
     }
     try {

@@ -55,6 +55,8 @@ set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorial
 # The tests of what ParaView (Debian's, not built here) makes of the cases carry the label
 # paraview too: etc/sanitize leaves them out, since in two of three runs of the sanitize build's
 # case tests ParaView could not connect to its Xvfb ('bad X server connection', three displays
-# in a row), which no release run has shown; the cause is not found yet.
+# in a row, one second apart). A release run at a fresh clone showed it once too (slosh3DCylinder
+# in case.tutorialsOpenInParaView); the cause is not found yet, and etc/paraview/pvpython now
+# tries five displays over 15 s and prints what the last attempt said.
 set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
                      case.tutorialsOpenInParaView PROPERTIES LABELS "case;paraview")

@@ -67,7 +67,7 @@ out=$(cd "$c" && timeout 300 "$src/etc/paraview/pvpython" view.py --screenshot v
 status=$?
 echo "$out" | sed 's/^/  /'
 check "damBreak2D: pvpython view.py --screenshot exits 0 and writes the PNG" '[ "$status" -eq 0 ] && [ -s "$c/view.png" ]'
-[ "$status" -eq 0 ] || tail -n 5 "$work/err"
+[ "$status" -eq 0 ] || grep -vE '^ *[0-9]+ +0x' "$work/err" | tail -n 25
 check "damBreak2D: the view is at the last time, 0.05 s, over all 11 times" '[[ "$out" == *"11 written time(s) from 0 to 0.05 s, shown at 0.05 s"* ]]'
 check "damBreak2D: the frame is a view of the case" 'frame "$c/view.png"'
 
@@ -113,7 +113,7 @@ out=$(cd "$s" && timeout 300 "$src/etc/paraview/pvpython" view.py --screenshot v
 status=$?
 echo "$out" | sed 's/^/  /'
 check "slosh3DCylinder (0/ only): view.py --screenshot exits 0 and writes the PNG" '[ "$status" -eq 0 ] && [ -s "$s/view.png" ]'
-[ "$status" -eq 0 ] || tail -n 5 "$work/err"
+[ "$status" -eq 0 ] || grep -vE '^ *[0-9]+ +0x' "$work/err" | tail -n 25
 check "slosh3DCylinder: the frame is a view of the case" 'frame "$s/view.png"'
 
 # Without SLUICE_DIR.

@@ -5,6 +5,7 @@
 #include "io/TimeDirectories.hpp"
 
 #include <gtest/gtest.h>
+#include <vtkBase64Utilities.h>
 #include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
 #include <vtkIntArray.h>
@@ -17,6 +18,7 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <cctype>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -499,7 +501,7 @@ TEST(ParticleFile, MoreStringsThanValuesIsAnInputErrorNotASignal) {
 // Every layout VTK's writer makes (ascii, inline binary, appended raw or base64; zlib, LZ4 or no
 // compression; 32- or 64-bit headers), as ParaView's "Save Data" does, reads back the particles of
 // Sluice's own file bit for bit: the checks of the readers' inputs (the block headers, the strings
-// of a string array) pass every one of them.
+// of a string array) pass every one of them, and the string check fires in each.
 TEST(ParticleFile, EveryLayoutOfVtksWriterReadsBack) {
     const auto dir = scratch("layouts");
     const auto set = randomSet<3>(300);
@@ -530,9 +532,6 @@ TEST(ParticleFile, EveryLayoutOfVtksWriterReadsBack) {
                     EXPECT_TRUE(bitEqual(set.id, back.particles.id)) << name;
                     EXPECT_EQ(back.time, 0.125) << name;
                     ++layouts;
-                    if (mode != vtkXMLWriter::Appended) {
-                        continue;
-                    }
                     // The same file with its version string counted as no value: VTK would
                     // store the string past the array's end.
                     std::ifstream in(dir / name, std::ios::binary);
@@ -565,4 +564,47 @@ TEST(ParticleFile, AnOffsetThatIsNoNumberIsAnInputErrorNotASignal) {
     EXPECT_NE(message.find("array 'SluiceVersion' has offset ';1', which is no number"),
               std::string::npos)
         << message;
+}
+
+// The header checks look at inline binary data too: VTK's reader divides by an inline array's
+// block size as by an appended one's. The file of VTK's writer in its binary layout (zlib,
+// 64-bit headers) with the block size of array 'density' set to 0 is refused, naming the array.
+TEST(ParticleFile, AnInlineBlockSizeOfZeroIsAnInputErrorNotASignal) {
+    const auto dir = scratch("inlineHeader");
+    io::writeParticleFile<2>(dir / "particles.vtp", randomSet<2>(50), 0.0, 0.01);
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName((dir / "particles.vtp").c_str());
+    reader->Update();
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writer->SetInputData(reader->GetOutput());
+    writer->SetFileName((dir / "binary.vtp").c_str());
+    writer->SetDataMode(vtkXMLWriter::Binary);
+    writer->SetCompressorType(vtkXMLWriter::ZLIB);
+    writer->SetHeaderType(vtkXMLWriter::UInt64);
+    ASSERT_EQ(writer->Write(), 1);
+    std::ifstream in(dir / "binary.vtp", std::ios::binary);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    // The header's first three words (blocks, block size, last block) are its first 32
+    // base64 characters after the start tag.
+    const auto tag = text.find("Name=\"density\"");
+    ASSERT_NE(tag, std::string::npos);
+    auto at = text.find('>', tag) + 1;
+    while (std::isspace(static_cast<unsigned char>(text[at]))) {
+        ++at;
+    }
+    unsigned char words[24];
+    ASSERT_EQ(vtkBase64Utilities::DecodeSafely(
+                  reinterpret_cast<const unsigned char*>(text.data() + at), 32, words, 24),
+              24u);
+    std::memset(words + 8, 0, 8); // block size 0
+    unsigned char encoded[33];
+    ASSERT_EQ(vtkBase64Utilities::Encode(words, 24, encoded, 0), 32u);
+    text.replace(at, 32, reinterpret_cast<const char*>(encoded), 32);
+    std::ofstream(dir / "zeroBlockSize.vtp", std::ios::binary) << text;
+    const std::string message = readError(dir / "zeroBlockSize.vtp");
+    EXPECT_NE(message.find("the data of array 'density' has a damaged block header (1 blocks, "
+                           "block size 0"),
+              std::string::npos)
+        << message;
+    fs::remove_all(dir);
 }
