@@ -24,8 +24,14 @@ done
 mv "$work/prefix" "$work/moved"
 check "the moved prefix has bin, etc, tutorials, doc, include, lib/cmake/Sluice" '( for d in bin etc tutorials doc include/sluice lib/cmake/Sluice; do [ -d "$work/moved/$d" ] || exit 1; done )'
 
-# A clean environment: only the moved prefix's etc/bashrc, no source tree on PATH.
-env -i HOME="$work" PATH=/usr/bin:/bin bash -c '
+# A clean environment: only the moved prefix's etc/bashrc, no source tree on PATH; the settings
+# of the build's runtimes pass (threads, sanitizer options, the tsan build's OpenMP tool, without
+# which ThreadSanitizer takes OpenMP's barriers for races).
+keep=()
+for v in OMP_NUM_THREADS OMP_TOOL_LIBRARIES ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS TSAN_OPTIONS; do
+    if [ -n "${!v:-}" ]; then keep+=("$v=${!v}"); fi
+done
+env -i HOME="$work" PATH=/usr/bin:/bin "${keep[@]}" bash -c '
     . "'"$work"'/moved/etc/bashrc"
     [ "$(command -v wcsphSolver)" = "'"$work"'/moved/bin/wcsphSolver" ] || { echo "wcsphSolver is $(command -v wcsphSolver)"; exit 1; }
     [ "$SLUICE_DIR" = "'"$work"'/moved" ] || { echo "SLUICE_DIR is $SLUICE_DIR"; exit 1; }
