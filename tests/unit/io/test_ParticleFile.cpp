@@ -149,6 +149,13 @@ std::string readError(const fs::path& file) {
     return "";
 }
 
+/// Reading `name` of tests/unit/io/data is an input error naming the file whose message holds
+/// `expected`.
+void expectRefused(const std::string& name, const std::string& expected) {
+    const std::string message = readError(dataFile(name));
+    EXPECT_NE(message.find(expected), std::string::npos) << name << ": " << message;
+}
+
 } // namespace
 
 TEST(ParticleFile, RoundTripIsBitExact2D) {
@@ -360,17 +367,8 @@ TEST(ParticleFile, ADamagedBlockHeaderIsAnInputErrorNamingTheFile) {
 // 9.1 divides by it (vtkXMLDataParser::ReadCompressedData) and the process died of SIGFPE in
 // every build. The block headers are checked first.
 TEST(ParticleFile, AZeroBlockSizeIsAnInputErrorNotASignal) {
-    const std::filesystem::path file =
-        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/zeroBlockSize.vtp";
-    try {
-        io::readParticleFile<2>(file);
-        ADD_FAILURE() << "the damaged file was read";
-    } catch (const core::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("the data of array 'offsets' has a damaged block "
-                                             "header (0 blocks, block size 0, last block 32768)"),
-                  std::string::npos)
-            << e.what();
-    }
+    expectRefused("zeroBlockSize.vtp", "the data of array 'offsets' has a damaged block "
+                                       "header (0 blocks, block size 0, last block 32768)");
 }
 
 // A fuzzParticleFile finding (600 s run, 208 executions): a compressed array whose header
@@ -408,19 +406,15 @@ TEST(ParticleFile, AnUncompressedBlockBeyondTheMachineIsADamagedHeader) {
 // one is refused for that; noBlocksOfHugeSize.vtp keeps the allocation's case: no blocks of
 // 2^60 bytes and an empty last block.
 TEST(ParticleFile, AShiftedOffsetIsADamagedHeaderNotAnAllocation) {
-    const std::string message = readError(dataFile("shiftedOffset.vtp"));
-    EXPECT_NE(message.find("the data of array 'region:tank' has a damaged block header (0 blocks, "
-                           "block size 1152921504606847104, last block 1297036692682702848)"),
-              std::string::npos)
-        << message;
+    expectRefused("shiftedOffset.vtp",
+                  "the data of array 'region:tank' has a damaged block header (0 blocks, "
+                  "block size 1152921504606847104, last block 1297036692682702848)");
 }
 
 TEST(ParticleFile, NoBlocksOfAHugeSizeAreADamagedHeaderNotAnAllocation) {
-    const std::string message = readError(dataFile("noBlocksOfHugeSize.vtp"));
-    EXPECT_NE(message.find("the data of array 'region:tank' has a damaged block header: it "
-                           "needs about"),
-              std::string::npos)
-        << message;
+    expectRefused("noBlocksOfHugeSize.vtp",
+                  "the data of array 'region:tank' has a damaged block header: it "
+                  "needs about");
 }
 
 // A fuzzParticleFile finding (a third 600 s run, 59399 executions): a string array with an
@@ -428,8 +422,7 @@ TEST(ParticleFile, NoBlocksOfAHugeSizeAreADamagedHeaderNotAnAllocation) {
 // 3e13 blocks and VTK sized a vector for them (under ASan, an abort). It is checked as
 // appended.
 TEST(ParticleFile, AnArrayWithoutAFormatIsCheckedAsAppended) {
-    const std::string message = readError(dataFile("arrayWithoutFormat.vtp"));
-    EXPECT_NE(message.find("the data of array 'Slappended' "), std::string::npos) << message;
+    expectRefused("arrayWithoutFormat.vtp", "the data of array 'Slappended' ");
 }
 
 // A fuzzParticleFile finding (a 600 s run, after 1165 executions): an array of format
@@ -438,11 +431,9 @@ TEST(ParticleFile, AnArrayWithoutAFormatIsCheckedAsAppended) {
 // release build a std::bad_alloc, which became a vaguer error). A format VTK does not know is
 // refused first.
 TEST(ParticleFile, AFormatVtkDoesNotKnowIsAnInputError) {
-    const std::string message = readError(dataFile("unknownFormat.vtp"));
-    EXPECT_NE(message.find("has format 'appen$ed', which is none of VTK's (ascii, binary, "
-                           "appended)"),
-              std::string::npos)
-        << message;
+    expectRefused("unknownFormat.vtp",
+                  "has format 'appen$ed', which is none of VTK's (ascii, binary, "
+                  "appended)");
 }
 
 // A fuzzParticleFile finding (a 30 s run of fuzz/run -seed 1): an element 'DataAry' with no
@@ -450,27 +441,16 @@ TEST(ParticleFile, AFormatVtkDoesNotKnowIsAnInputError) {
 // null it made for this one (SIGSEGV in vtkXMLReader::ReadXMLInformation). Only DataArray and
 // Array elements may stand inside FieldData, PointData, Points and the cell arrays.
 TEST(ParticleFile, AnElementThatIsNoArrayAmongTheArraysIsAnInputErrorNotASignal) {
-    const std::string message = readError(dataFile("misnamedArrayElement.vtp"));
-    EXPECT_NE(message.find("element 'DataAry' inside FieldData is no array (DataArray or Array)"),
-              std::string::npos)
-        << message;
+    expectRefused("misnamedArrayElement.vtp",
+                  "element 'DataAry' inside FieldData is no array (DataArray or Array)");
 }
 
 // A fuzzParticleFile finding: a field array of type "Int32g". VTK 9.1 makes no array for a type
 // it does not know and then dereferences it (vtkXMLReader::ReadXMLInformation): SIGSEGV in
 // every build. Every array's type name is checked first.
 TEST(ParticleFile, AnUnknownArrayTypeIsAnInputErrorNotASignal) {
-    const std::filesystem::path file =
-        std::filesystem::path(SLUICE_SOURCE_DIR) / "tests/unit/io/data/unknownArrayType.vtp";
-    try {
-        io::readParticleFile<2>(file);
-        ADD_FAILURE() << "the damaged file was read";
-    } catch (const core::InputError& e) {
-        EXPECT_NE(std::string(e.what()).find("array 'SluiceVersion' has type 'Int32g', which is "
-                                             "no VTK type"),
-                  std::string::npos)
-            << e.what();
-    }
+    expectRefused("unknownArrayType.vtp", "array 'SluiceVersion' has type 'Int32g', which is "
+                                          "no VTK type");
 }
 
 // A fuzzParticleFile finding (fuzz/run -seed 1 30 on a fresh clone, 663 executions): the header
@@ -479,11 +459,9 @@ TEST(ParticleFile, AnUnknownArrayTypeIsAnInputErrorNotASignal) {
 // blocks, and read block 0 of none (SIGSEGV in vtkXMLDataParser::ReadBlock). A header of no
 // blocks must also have an empty last block.
 TEST(ParticleFile, NoBlocksButALastBlockIsADamagedHeaderNotASignal) {
-    const std::string message = readError(dataFile("noBlocksButALastBlock.vtp"));
-    EXPECT_NE(message.find("the data of array 'region:tank' has a damaged block header (0 "
-                           "blocks, block size 32768, last block 16)"),
-              std::string::npos)
-        << message;
+    expectRefused("noBlocksButALastBlock.vtp",
+                  "the data of array 'region:tank' has a damaged block header (0 "
+                  "blocks, block size 32768, last block 16)");
 }
 
 // A fuzzParticleFile finding (a 600 s run, 10020 executions): string array 'regionNames' with
@@ -491,11 +469,9 @@ TEST(ParticleFile, NoBlocksButALastBlockIsADamagedHeaderNotASignal) {
 // reads, past the array's end (SIGSEGV in vtkXMLReader::ReadArrayValues). A string array's data
 // may hold no more strings than its values.
 TEST(ParticleFile, MoreStringsThanValuesIsAnInputErrorNotASignal) {
-    const std::string message = readError(dataFile("moreStringsThanValues.vtp"));
-    EXPECT_NE(message.find("the data of array 'regionNames' holds 2 strings, more than its 1 "
-                           "values"),
-              std::string::npos)
-        << message;
+    expectRefused("moreStringsThanValues.vtp",
+                  "the data of array 'regionNames' holds 2 strings, more than its 1 "
+                  "values");
 }
 
 // Every layout VTK's writer makes (ascii, inline binary, appended raw or base64; zlib, LZ4 or no
@@ -560,10 +536,8 @@ TEST(ParticleFile, EveryLayoutOfVtksWriterReadsBack) {
 // offset 0, another array's data, whose bytes made more strings than the array's one value
 // (SIGSEGV in vtkXMLReader::ReadArrayValues). An offset that is no number is an input error.
 TEST(ParticleFile, AnOffsetThatIsNoNumberIsAnInputErrorNotASignal) {
-    const std::string message = readError(dataFile("offsetNoNumber.vtp"));
-    EXPECT_NE(message.find("array 'SluiceVersion' has offset ';1', which is no number"),
-              std::string::npos)
-        << message;
+    expectRefused("offsetNoNumber.vtp",
+                  "array 'SluiceVersion' has offset ';1', which is no number");
 }
 
 // The header checks look at inline binary data too: VTK's reader divides by an inline array's
