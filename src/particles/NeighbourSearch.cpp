@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace sluice::particles {
 
@@ -170,46 +171,100 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
     // Rows of cells along x are contiguous in the cell order, so the three cells of a stencil
     // row are one range of sorted particles (three ranges where x wraps around). Every
     // candidate is written and the count advances only for a neighbour: no branch to mispredict
-    // in the innermost loop, where most candidates are rejected.
+    // in the innermost loop, where most candidates are rejected. The loop is instantiated for
+    // each combination of periodic and kinds, so that it holds no test but the distance; its
+    // operands are copied to locals, since a store through `out` could otherwise alias them.
+    std::array<double, Dim> centre{};
+    for (int k = 0; k < Dim; ++k) {
+        centre[k] = xi[k];
+    }
+    const auto scan = [&](auto periodicTag, auto onlyActiveTag, std::size_t first,
+                          std::size_t last) {
+        constexpr bool periodic = decltype(periodicTag)::value;
+        constexpr bool activeOnly = decltype(onlyActiveTag)::value;
+        Index* const out = buffer.data();
+        const std::size_t* const index = sortedIndex_.data();
+        const double* const x = sortedPosition_.data()->data();
+        const std::uint8_t* const active = sortedActive_.data();
+        const double r2 = radius2_;
+        const std::array<double, Dim> c0 = centre;
+        std::array<double, Dim> period{};
+        std::array<double, Dim> invPeriod{};
+        for (int k = 0; k < Dim; ++k) {
+            period[k] = periodic_[k] ? period_[k] : 0.0;
+            invPeriod[k] = periodic_[k] ? invPeriod_[k] : 0.0;
+        }
+        std::size_t k = count;
+        for (std::size_t s = first; s < last; ++s) {
+            const std::size_t j = index[s];
+            out[k] = static_cast<Index>(j);
+            double d2 = 0.0;
+            for (int a = 0; a < Dim; ++a) {
+                double d = c0[a] - x[Dim * s + a];
+                if constexpr (periodic) {
+                    d -= period[a] * std::nearbyint(d * invPeriod[a]);
+                }
+                d2 += d * d;
+            }
+            bool take = (d2 < r2) & (j != i);
+            if constexpr (activeOnly) {
+                take = take & (active[s] != 0);
+            }
+            k += static_cast<std::size_t>(take);
+        }
+        count = k;
+    };
     const auto scanRange = [&](std::size_t first, std::size_t last) {
         if (count + (last - first) > buffer.size()) {
             buffer.resize(std::max(2 * buffer.size(), count + (last - first) + 1024));
         }
-        Index* out = buffer.data();
-        const std::size_t* index = sortedIndex_.data();
-        const Vec* x = sortedPosition_.data();
-        std::size_t k = count;
-        if (onlyActive) {
-            const std::uint8_t* active = sortedActive_.data();
-            for (std::size_t s = first; s < last; ++s) {
-                const std::size_t j = index[s];
-                out[k] = static_cast<Index>(j);
-                const bool near = separation(xi, x[s]).squaredNorm() < radius2_;
-                k += static_cast<std::size_t>(near & (j != i) & (active[s] != 0));
-            }
+        using yes = std::true_type;
+        using no = std::false_type;
+        if (anyPeriodic_) {
+            onlyActive ? scan(yes{}, yes{}, first, last) : scan(yes{}, no{}, first, last);
         } else {
-            for (std::size_t s = first; s < last; ++s) {
-                const std::size_t j = index[s];
-                out[k] = static_cast<Index>(j);
-                const bool near = separation(xi, x[s]).squaredNorm() < radius2_;
-                k += static_cast<std::size_t>(near & (j != i));
-            }
+            onlyActive ? scan(no{}, yes{}, first, last) : scan(no{}, no{}, first, last);
         }
-        count = k;
     };
+    // Only the cells of the stencil that come within the radius of xi are scanned: gap2[k][d]
+    // is the squared distance along direction k from xi to the cells d - w away (zero for its
+    // own), from xi's place inside its cell; a cell whose gaps add up to the radius or more is
+    // skipped (about a third of the 5^3 cells in 3D). The margin keeps every cell that rounding
+    // could bring within the radius.
     constexpr long w = cellsPerRadius;
-    const auto scanRow = [&](std::array<long, Dim> row) {
+    const double reach2 = radius2_ * (1.0 + 1e-6);
+    std::array<std::array<double, 2 * w + 1>, Dim> gap2{};
+    for (int k = 0; k < Dim; ++k) {
+        const double t = (xi[k] - origin_[k]) * invCellSize_[k];
+        const double u = t - std::floor(t); // where xi sits in its cell, in [0, 1]
+        for (long d = -w; d <= w; ++d) {
+            const double g = d > 0 ? (static_cast<double>(d) - u)
+                                   : (d < 0 ? (u - static_cast<double>(d) - 1.0) : 0.0);
+            gap2[k][d + w] = std::max(g, 0.0) * std::max(g, 0.0) * cellSize_[k] * cellSize_[k];
+        }
+    }
+    const auto scanRow = [&](std::array<long, Dim> row, double across2) {
+        long lo = -w;
+        while (lo < 0 && gap2[0][lo + w] + across2 >= reach2) {
+            ++lo;
+        }
+        long hi = w;
+        while (hi > 0 && gap2[0][hi + w] + across2 >= reach2) {
+            --hi;
+        }
         if (!periodic_[0]) {
-            row[0] = std::max<long>(c[0] - w, 0);
+            row[0] = std::max<long>(c[0] + lo, 0);
             const long first = linearCell(row);
             if (first < 0) {
                 return;
             }
-            const long span = std::min<long>(c[0] + w, cells_[0] - 1) - row[0];
-            scanRange(cellStart_[first], cellStart_[first + span + 1]);
+            const long span = std::min<long>(c[0] + hi, cells_[0] - 1) - row[0];
+            if (span >= 0) {
+                scanRange(cellStart_[first], cellStart_[first + span + 1]);
+            }
             return;
         }
-        for (long dx = -w; dx <= w; ++dx) {
+        for (long dx = lo; dx <= hi; ++dx) {
             row[0] = c[0] + dx;
             const long cell = linearCell(row);
             if (cell >= 0) {
@@ -220,15 +275,20 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
     std::array<long, Dim> row = c;
     if constexpr (Dim == 2) {
         for (long dy = -w; dy <= w; ++dy) {
-            row[1] = c[1] + dy;
-            scanRow(row);
+            if (gap2[1][dy + w] < reach2) {
+                row[1] = c[1] + dy;
+                scanRow(row, gap2[1][dy + w]);
+            }
         }
     } else {
         for (long dz = -w; dz <= w; ++dz) {
             for (long dy = -w; dy <= w; ++dy) {
-                row[1] = c[1] + dy;
-                row[2] = c[2] + dz;
-                scanRow(row);
+                const double across2 = gap2[1][dy + w] + gap2[2][dz + w];
+                if (across2 < reach2) {
+                    row[1] = c[1] + dy;
+                    row[2] = c[2] + dz;
+                    scanRow(row, across2);
+                }
             }
         }
     }
@@ -278,6 +338,7 @@ void NeighbourSearch<Dim>::listNeighbours(const std::vector<Vec>& positions,
             cellActive_[cellOfParticle_[i]] = 1;
         }
     }
+    markCellsNearActive();
     fillLists(positions, true);
 }
 
@@ -296,39 +357,38 @@ bool NeighbourSearch<Dim>::listsHold(const std::vector<Vec>& positions) const {
 }
 
 template <int Dim>
-bool NeighbourSearch<Dim>::activeNear(const Vec& xi) const {
-    const auto c = cellCoordinates(xi);
-    constexpr long w = cellsPerRadius;
-    std::array<long, Dim> cell = c;
-    const auto row = [&]() {
-        for (long dx = -w; dx <= w; ++dx) {
-            cell[0] = c[0] + dx;
-            const long lin = linearCell(cell);
-            if (lin >= 0 && cellActive_[lin] != 0) {
-                return true;
-            }
-        }
-        return false;
-    };
-    if constexpr (Dim == 2) {
-        for (long dy = -w; dy <= w; ++dy) {
-            cell[1] = c[1] + dy;
-            if (row()) {
-                return true;
-            }
-        }
-    } else {
-        for (long dz = -w; dz <= w; ++dz) {
-            for (long dy = -w; dy <= w; ++dy) {
-                cell[1] = c[1] + dy;
-                cell[2] = c[2] + dz;
-                if (row()) {
-                    return true;
+void NeighbourSearch<Dim>::markCellsNearActive() {
+    // cellActive_ dilated by the stencil, one direction at a time: a cell is near a kind-0
+    // particle when one is within cellsPerRadius cells of it along every direction.
+    const long total = static_cast<long>(cellActive_.size());
+    nearActive_ = cellActive_;
+    scratchActive_.resize(cellActive_.size());
+    long stride = 1; // of direction k in the linear cell index
+    for (int k = 0; k < Dim; ++k) {
+        const long cells = cells_[k];
+        const long outer = total / (stride * cells);
+        scratchActive_.swap(nearActive_);
+#pragma omp parallel for collapse(2) schedule(static)
+        for (long o = 0; o < outer; ++o) {
+            for (long c = 0; c < cells; ++c) {
+                const long base = (o * cells + c) * stride;
+                for (long in = 0; in < stride; ++in) {
+                    std::uint8_t near = 0;
+                    for (long d = -cellsPerRadius; d <= cellsPerRadius; ++d) {
+                        long other = c + d;
+                        if (periodic_[k]) {
+                            other = (other + cells) % cells;
+                        } else if (other < 0 || other >= cells) {
+                            continue;
+                        }
+                        near |= scratchActive_[base + (other - c) * stride + in];
+                    }
+                    nearActive_[base + in] = near;
                 }
             }
         }
+        stride *= cells;
     }
-    return false;
 }
 
 template <int Dim>
@@ -356,7 +416,7 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool use
             const std::size_t i = sortedIndex_[s];
             offsets[s - first] = count;
             const bool passive = useKinds && active_[i] == 0;
-            if (!passive || activeNear(positions[i])) {
+            if (!passive || nearActive_[cellOfParticle_[i]] != 0) {
                 count = collectNeighbours(i, positions[i], buffer, count, passive);
             }
         }
@@ -384,7 +444,10 @@ std::size_t NeighbourSearch<Dim>::memoryBytes() const {
     std::size_t bytes =
         cellOfParticle_.capacity() * sizeof(long) + cellStart_.capacity() * sizeof(std::size_t) +
         sortedIndex_.capacity() * sizeof(std::size_t) + sortedPosition_.capacity() * sizeof(Vec) +
-        lists_.capacity() * sizeof(List) + listed_.capacity() * sizeof(Vec);
+        lists_.capacity() * sizeof(List) + listed_.capacity() * sizeof(Vec) +
+        scratchCells_.capacity() * sizeof(long) + sortedActive_.capacity() +
+        cellActive_.capacity() + nearActive_.capacity() + scratchActive_.capacity() +
+        active_.capacity();
     for (const auto& b : threadBuffers_) {
         bytes += b.capacity() * sizeof(Index);
     }

@@ -6,7 +6,8 @@
 // build() bins the particles into cells of at least half the search radius (a counting sort,
 // so cellOrder() is the permutation that puts particles in cell order), so that a stencil of
 // 5^d cells holds 58 % fewer candidates in 3D than 3^d cells of the full radius; rows of
-// cells along x are contiguous in cell order and are scanned as one range. findNeighbours() then
+// cells along x are contiguous in cell order and are scanned as one range, trimmed to the cells
+// that come within the radius of the particle (a third fewer candidates). findNeighbours() then
 // stores, for every particle i, the indices j != i with |r_i - r_j| < radius (minimum image
 // across periodic directions). Each thread keeps the lists of one block of particles in its own
 // buffer. Buffers only grow: a step with as many particles and pairs as the last allocates
@@ -117,8 +118,8 @@ private:
     /// `onlyActive`), growing the buffer when needed, and returns the new count.
     std::size_t collectNeighbours(std::size_t i, const Vec& xi, std::vector<Index>& buffer,
                                   std::size_t count, bool onlyActive) const;
-    /// Whether a kind-0 particle is in a cell of the stencil around xi.
-    bool activeNear(const Vec& xi) const;
+    /// nearActive_ from cellActive_: whether a kind-0 particle is in the stencil of each cell.
+    void markCellsNearActive();
     void fillLists(const std::vector<Vec>& positions, bool useKinds);
 
     struct List {
@@ -147,8 +148,10 @@ private:
     std::vector<Vec> sortedPosition_;        ///< positions in cell order, for contiguous reads
     std::vector<std::uint8_t> sortedActive_; ///< kind 0, in cell order (lists with kinds)
     std::vector<std::uint8_t> cellActive_;   ///< the cell holds a kind-0 particle
-    std::vector<std::uint8_t> active_;       ///< kind 0, by particle
-    std::vector<List> lists_;                ///< neighbours of i, inside one thread's buffer
+    std::vector<std::uint8_t> nearActive_;   ///< a cell of the cell's stencil holds one
+    std::vector<std::uint8_t> scratchActive_;
+    std::vector<std::uint8_t> active_;              ///< kind 0, by particle
+    std::vector<List> lists_;                       ///< neighbours of i, inside one thread's buffer
     std::vector<std::vector<Index>> threadBuffers_; ///< each thread's block of lists
     std::vector<std::vector<std::size_t>> offsetScratch_;
     std::size_t entries_ = 0;
