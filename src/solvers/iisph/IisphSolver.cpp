@@ -413,12 +413,13 @@ IisphSolver<Dim, Kernel>::pairAcceleration(std::size_t i, std::size_t b) const {
     const double r2 = rib.squaredNorm();
     const Vec gradW = W_.F(std::sqrt(r2)) * rib;
     const double rhoi = set_.density[i];
+    const double rhob = set_.density[b];
     typename postprocessing::Physics<Dim>::PairAcceleration p;
     p.pressure = iisph::pressurePair(fields_.pressureGradient, set_.mass[b],
-                                     set_.pressure[i] / (rhoi * rhoi), set_.pressure[b],
-                                     set_.density[b], gradW);
+                                     set_.pressure[i] / (rhoi * rhoi),
+                                     set_.pressure[b] / (rhob * rhob), gradW);
     p.viscous = models::withViscosity(viscosity_, [&](const auto& viscosity) -> Vec {
-        return viscosity.pair(set_.mass[b], rhoi, set_.density[b], rib, r2,
+        return viscosity.pair(set_.mass[b], rhoi, rhob, rib, r2,
                               Vec(set_.velocity[i] - viscousVelocity_[b]), gradW);
     });
     return p;

@@ -22,7 +22,7 @@ void updateVelocity(particles::ParticleSet<Dim>& set, const particles::Neighbour
                     IisphFields<Dim>& f) {
     // The pressures of the last sweep (the sweep's own a^p was that of the one before).
     extrapolateWallPressure(set, search, k, walls, set.pressure);
-    pressureAcceleration(set, search, k, f.pressureGradient, set.pressure, f.pressureAcceleration);
+    pressureAcceleration(set, search, k, set.pressure, f);
     const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {

@@ -9,43 +9,52 @@
 // pressure acceleration. Used by every Jacobi sweep and by the final integration.
 
 #include "models/pressure/SymmetricPressureGradient.hpp"
+#include "solvers/iisph/IisphFields.hpp"
 #include "solvers/iisph/PairKernels.hpp"
 
 #include <vector>
 
 namespace sluice::iisph {
 
-/// Neighbour b's term in a^p_i, p_i / rho_i^2 = pi: Eq. 3-13 without a tensile term.
+/// Neighbour b's term in a^p_i, with pi = p_i / rho_i^2 and pb = p_b / rho_b^2: Eq. 3-13 without
+/// a tensile term.
 template <class Vec>
 Vec pressurePair(const models::SymmetricPressureGradient& gradient, double mb, double pi, double pb,
-                 double rhob, const Vec& gradW) {
-    return gradient.pair(mb, pi, pb / (rhob * rhob), 0.0, gradW);
+                 const Vec& gradW) {
+    return gradient.pair(mb, pi, pb, 0.0, gradW);
 }
 
+/// f.pressureAcceleration of `pressure`, through f.pressureOverDensity2 (p / rho^2 of every
+/// particle, formed once here rather than once per pair).
 template <int Dim>
 void pressureAcceleration(const particles::ParticleSet<Dim>& set,
                           const particles::NeighbourSearch<Dim>& search, const PairKernels<Dim>& k,
-                          const models::SymmetricPressureGradient& gradient,
-                          const std::vector<double>& pressure,
-                          std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
+                          const std::vector<double>& pressure, IisphFields<Dim>& f) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        if (set.kindOf(i) != particles::Kind::fluid) {
-            acceleration[i] = Vec::Zero();
-            continue;
+    auto& q = f.pressureOverDensity2;
+    q.resize(set.size());
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            q[i] = pressure[i] / (set.density[i] * set.density[i]);
         }
-        const double rhoi = set.density[i];
-        const double pi = pressure[i] / (rhoi * rhoi);
-        const auto list = search.neighbours(i);
-        const auto gradients = k.gradients(i);
-        Vec a = Vec::Zero();
-        for (std::size_t j = 0; j < list.size(); ++j) {
-            const auto b = list[j];
-            a += pressurePair(gradient, set.mass[b], pi, pressure[b], set.density[b], gradients[j]);
+#pragma omp for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            if (set.kindOf(i) != particles::Kind::fluid) {
+                f.pressureAcceleration[i] = Vec::Zero();
+                continue;
+            }
+            const auto list = search.neighbours(i);
+            const auto gradients = k.gradients(i);
+            Vec a = Vec::Zero();
+            for (std::size_t j = 0; j < list.size(); ++j) {
+                const auto b = list[j];
+                a += pressurePair(f.pressureGradient, set.mass[b], q[i], q[b], gradients[j]);
+            }
+            f.pressureAcceleration[i] = a;
         }
-        acceleration[i] = a;
     }
 }
 

@@ -97,7 +97,7 @@ PressureSolveResult pressureSolve(particles::ParticleSet<Dim>& set,
     double smallestError = 0.0;
     for (int l = 0; l < s.maxIterations; ++l) {
         extrapolateWallPressure(set, search, k, walls, p);
-        pressureAcceleration(set, search, k, f.pressureGradient, p, f.pressureAcceleration);
+        pressureAcceleration(set, search, k, p, f);
         // The sweep, and the error it leaves (summed in a fixed order: it decides when to stop).
         const double errorSum = core::orderedSum(n, [&](std::ptrdiff_t i) {
             if (set.kindOf(i) != particles::Kind::fluid) {
