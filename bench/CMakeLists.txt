@@ -15,3 +15,7 @@ sluice_set_warnings(iisphDamBreak3D)
 add_executable(wcsphIntegrators wcsphIntegrators.cpp)
 target_link_libraries(wcsphIntegrators PRIVATE sluice::solvers)
 sluice_set_warnings(wcsphIntegrators)
+
+add_executable(memoryBandwidth memoryBandwidth.cpp)
+target_link_libraries(memoryBandwidth PRIVATE OpenMP::OpenMP_CXX)
+sluice_set_warnings(memoryBandwidth)
