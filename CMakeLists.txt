@@ -18,6 +18,10 @@ option(SLUICE_FUZZ "Build the libFuzzer targets of fuzz/ (clang; the sanitize pr
 # put first on PATH; ./Allwmake installs the applications into <source>/bin.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
+# No code reads errno after a math function: without it, sqrt is one instruction, not an
+# instruction and a branch to the library for negative arguments in every pair loop.
+add_compile_options(-fno-math-errno)
+
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(SluiceWarnings)
 

@@ -202,7 +202,7 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
             for (int a = 0; a < Dim; ++a) {
                 double d = c0[a] - x[Dim * s + a];
                 if constexpr (periodic) {
-                    d -= period[a] * std::nearbyint(d * invPeriod[a]);
+                    d -= period[a] * roundToNearest(d * invPeriod[a]);
                 }
                 d2 += d * d;
             }

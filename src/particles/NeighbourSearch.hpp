@@ -31,6 +31,15 @@
 
 namespace sluice::particles {
 
+/// x rounded to the nearest integer, ties to even: std::nearbyint(x) in the default rounding mode
+/// (the same value), without its library call, which x86-64 without SSE4.1 makes for every pair
+/// in a periodic direction. Adding 1.5 * 2^52 leaves no bit for a fraction, and subtracting it
+/// again is exact; valid for |x| < 2^51 (a separation of up to 2^51 periods).
+inline double roundToNearest(double x) {
+    constexpr double shift = 6755399441055744.0; // 1.5 * 2^52
+    return (x + shift) - shift;
+}
+
 /// The box a case lives in, and which of its directions wrap around.
 template <int Dim>
 struct PeriodicDomain {
@@ -92,7 +101,7 @@ public:
         }
         for (int k = 0; k < Dim; ++k) {
             if (periodic_[k]) {
-                d[k] -= period_[k] * std::nearbyint(d[k] * invPeriod_[k]);
+                d[k] -= period_[k] * roundToNearest(d[k] * invPeriod_[k]);
             }
         }
         return d;

@@ -15,6 +15,7 @@
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 using namespace sluice::particles;
 
@@ -361,4 +362,23 @@ TEST(NeighbourSearch, TheSkinListsMoreAndHoldsUntilAParticleMovedHalfOfIt) {
     plain.findNeighbours(x);
     EXPECT_FALSE(plain.listsHold(x));
     EXPECT_THROW(NeighbourSearch<D>(radius, domain, -0.01), std::invalid_argument);
+}
+
+TEST(NeighbourSearch, RoundToNearestIsNearbyint) {
+    // Every half-integer (the ties, to even), values on either side of them, and random ones
+    // over the range a separation over a period takes and far beyond it.
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> wide(-1e12, 1e12);
+    std::vector<double> xs;
+    for (int k = -40; k <= 40; ++k) {
+        const double half = 0.5 * k;
+        xs.insert(xs.end(), {half, std::nextafter(half, -1e300), std::nextafter(half, 1e300)});
+    }
+    for (int k = 0; k < 100000; ++k) {
+        xs.push_back(k % 2 ? wide(rng) : wide(rng) * 1e-12);
+    }
+    xs.insert(xs.end(), {0.0, -0.0, 0x1p50 + 0.5, -0x1p50 - 0.5, 0x1p51 - 1.0});
+    for (const double x : xs) {
+        ASSERT_EQ(roundToNearest(x), std::nearbyint(x)) << x;
+    }
 }
