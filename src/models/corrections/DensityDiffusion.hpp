@@ -21,7 +21,6 @@
 #include "models/corrections/MolteniColagrossiDiffusion.hpp"
 #include "models/corrections/NoDiffusion.hpp"
 
-
 namespace sluice::models {
 
 using DiffusionCatalogue =

@@ -24,7 +24,7 @@ struct NoShifting {
     template <int Dim, class Kernel>
     SunParticleShifting::Result shift(particles::ParticleSet<Dim>&,
                                       const particles::NeighbourSearch<Dim>&, const Kernel&, double,
-                                      double, std::vector<Eigen::Matrix<double, Dim, 1>>&) const {
+                                      double, ShiftScratch<Dim>&) const {
         return {};
     }
 };

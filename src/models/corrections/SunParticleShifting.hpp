@@ -51,6 +51,14 @@
 
 namespace sluice::models {
 
+/// The arrays a shift works in: the shifts, and V_b = m_b / rho_b of every particle (formed once
+/// per shift, not once per pair).
+template <int Dim>
+struct ShiftScratch {
+    std::vector<Eigen::Matrix<double, Dim, 1>> shift;
+    std::vector<double> volume;
+};
+
 class SunParticleShifting {
 public:
     static constexpr const char* name = "sun";
@@ -103,12 +111,18 @@ public:
     /// U_max dt / (2h) (IISPH).
     template <int Dim, class Kernel>
     Result shift(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
-                 const Kernel& W, double dx, double mach,
-                 std::vector<Eigen::Matrix<double, Dim, 1>>& scratch) const {
+                 const Kernel& W, double dx, double mach, ShiftScratch<Dim>& scratch) const {
         using Vec = Eigen::Matrix<double, Dim, 1>;
         using Mat = Eigen::Matrix<double, Dim, Dim>;
         const auto n = static_cast<std::ptrdiff_t>(set.size());
-        scratch.assign(set.size(), Vec::Zero());
+        auto& shift = scratch.shift;
+        auto& V = scratch.volume;
+        shift.assign(set.size(), Vec::Zero());
+        V.resize(set.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t b = 0; b < n; ++b) {
+            V[b] = set.mass[b] / set.density[b];
+        }
         const double factor =
             -std::min(settings_.coefficient * mach, largestStableMach) * 4.0 * W.h() * W.h();
         const double Wdx = W.W(dx);
@@ -128,7 +142,7 @@ public:
                 const Vec rab = search.separation(set.position[a], set.position[b]);
                 const double rr = rab.norm();
                 const Vec gradW = W.F(rr) * rab;
-                const double Vb = set.mass[b] / set.density[b];
+                const double Vb = V[b];
                 const double ratio = W.W(rr) / Wdx;
                 sum += (1.0 + 0.2 * ratio * ratio * ratio * ratio) * Vb * gradW;
                 colourGradient += Vb * gradW;
@@ -152,12 +166,12 @@ public:
             if (length > cap) {
                 dr *= cap / length;
             }
-            scratch[a] = dr;
+            shift[a] = dr;
             largest = std::max(largest, std::min(length, cap));
         }
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t a = 0; a < n; ++a) {
-            set.position[a] += scratch[a];
+            set.position[a] += shift[a];
         }
         r.largestShift = largest;
         r.surface = surface;

@@ -153,7 +153,7 @@ private:
     std::unique_ptr<postprocessing::FunctionObjects<Dim>> functions_; ///< system/sphDict functions
     std::optional<models::WallMotions<Dim>> motions_;       ///< moving walls with a motion law
     models::ShiftingModel shifting_ = models::NoShifting{}; ///< particleShifting
-    std::vector<Vec> shiftScratch_;
+    models::ShiftScratch<Dim> shiftScratch_;
     void shiftParticles(double dt);
     std::vector<Vec> wallAcceleration_; ///< theirs, for Adami's pressure
     std::size_t fluidCount_ = 0;

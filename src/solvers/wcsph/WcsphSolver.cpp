@@ -429,7 +429,7 @@ void WcsphSolver<Dim, Kernel>::shiftParticles() {
     const double maxSpeed = solvers::fluidReport(set_, eos_.restDensity()).maxSpeed;
     std::visit(
         [&](const auto& s) {
-            s.shift(set_, search_, W_, dx_, maxSpeed / eos_.soundSpeed(), scratchVec_);
+            s.shift(set_, search_, W_, dx_, maxSpeed / eos_.soundSpeed(), shiftScratch_);
         },
         shifting_);
 }

@@ -134,6 +134,7 @@ private:
     std::vector<double> pOverRho2_;    ///< P / rho^2, P absolute
     std::vector<double> tensileR_;     ///< R_a (Eq. 3-17)
     std::vector<Vec> scratchVec_;
+    models::ShiftScratch<Dim> shiftScratch_;
     std::vector<double> scratchDouble_;
     Snapshot good_;
 

@@ -68,7 +68,7 @@ TEST(SunParticleShifting, LeavesARegularLatticeWhereItIs) {
     const auto before = set.position;
     particles::NeighbourSearch<2> search(W.supportRadius(), box(20, 20));
     search.findNeighbours(set.position, set.kind);
-    std::vector<Eigen::Vector2d> scratch;
+    models::ShiftScratch<2> scratch;
     const auto r = shifting.shift(set, search, W, dx, 0.1, scratch);
     EXPECT_LT(r.largestShift, 1e-15);
     EXPECT_EQ(r.surface, 0);
@@ -82,7 +82,7 @@ TEST(SunParticleShifting, MakesADisorderedLatticeMoreRegular) {
     particles::NeighbourSearch<2> search(W.supportRadius(), box(20, 20));
     search.findNeighbours(set.position, set.kind);
     const double start = disorder(set, search, W);
-    std::vector<Eigen::Vector2d> scratch;
+    models::ShiftScratch<2> scratch;
     std::vector<double> spread{start};
     for (int k = 1; k <= 100; ++k) {
         search.findNeighbours(set.position, set.kind);
@@ -109,7 +109,7 @@ TEST(SunParticleShifting, ALargeMachNumberIsCappedAtTheStableShift) {
     particles::NeighbourSearch<2> search(wide.supportRadius(), box(20, 20));
     search.findNeighbours(set.position, set.kind);
     const double start = disorder(set, search, wide);
-    std::vector<Eigen::Vector2d> scratch;
+    models::ShiftScratch<2> scratch;
     double after50 = 0.0;
     for (int k = 1; k <= 100; ++k) {
         search.findNeighbours(set.position, set.kind);
@@ -139,7 +139,7 @@ TEST(SunParticleShifting, DoesNotCarryParticlesOutThroughAFreeSurface) {
     for (const auto& x : set.position) {
         top = std::max(top, x.y());
     }
-    std::vector<Eigen::Vector2d> scratch;
+    models::ShiftScratch<2> scratch;
     long surface = 0;
     for (int k = 0; k < 20; ++k) {
         search.findNeighbours(set.position, set.kind);
