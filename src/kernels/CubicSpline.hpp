@@ -17,6 +17,7 @@
 
 #include "kernels/KernelBase.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -34,31 +35,25 @@ public:
         : KernelBase<CubicSpline<Dim>>(h, Dim == 2 ? 10.0 / (7.0 * std::numbers::pi * h * h)
                                                    : 1.0 / (std::numbers::pi * h * h * h)) {}
 
-    /// W(r) [m^-d]
+    /// W(r) [m^-d]. The end of the support needs no test (positivePart); both pieces are formed
+    /// and one selected at q = 1, a select the compiler may still make a jump.
     double W(double r) const {
         const double q = r * invH_;
-        if (q < 1.0) {
-            return alpha_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
-        }
-        if (q < 2.0) {
-            const double t = 2.0 - q;
-            return alpha_ * 0.25 * t * t * t;
-        }
-        return 0.0;
+        const double t = positivePart(2.0 - q); // 0 from q = 2 on
+        const double inner = alpha_ * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+        const double outer = alpha_ * 0.25 * t * t * t;
+        return q < 1.0 ? inner : outer;
     }
 
     /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
+    /// (As W; the outer piece divides by max(q, 1), which is q wherever that piece is taken.)
     double F(double r) const {
         const double q = r * invH_;
         const double c = alpha_ * invH_ * invH_;
-        if (q < 1.0) {
-            return c * (-3.0 + 2.25 * q);
-        }
-        if (q < 2.0) {
-            const double t = 2.0 - q;
-            return -c * 0.75 * t * t / q;
-        }
-        return 0.0;
+        const double t = positivePart(2.0 - q);
+        const double inner = c * (-3.0 + 2.25 * q);
+        const double outer = -c * 0.75 * t * t / std::max(q, 1.0);
+        return q < 1.0 ? inner : outer;
     }
 
 private:

@@ -4,7 +4,16 @@
 // own W(r), F(r), support factor and normalisation: the smoothing length h, 1/h and the
 // normalisation alpha_d, the support radius (Kernel::supportFactor h) and dW/dr = F(r) r.
 
+#include <cmath>
+
 namespace sluice::kernels {
+
+/// max(0, x), exactly, with no branch: x + |x| is 2x or 0 without rounding, and halving it is
+/// exact. (GCC compiles std::max(0.0, x) and x > 0 ? x : 0 to a compare and a jump, which the
+/// pair loops mispredict wherever their q falls on either side of a knot at random.)
+inline double positivePart(double x) {
+    return 0.5 * (x + std::abs(x));
+}
 
 template <class Kernel>
 class KernelBase {

@@ -39,38 +39,24 @@ public:
 
     /// W(r) [m^-d]
     double W(double r) const {
+        // Each piece is 0 beyond its knot (max(0, k - q)), so no branch is needed; subtracting or
+        // adding that 0 leaves the sum's bits as they were.
         const double q = r * invH_;
-        if (q >= 3.0) {
-            return 0.0;
-        }
-        double w = pow5(3.0 - q);
-        if (q < 2.0) {
-            w -= 6.0 * pow5(2.0 - q);
-        }
-        if (q < 1.0) {
-            w += 15.0 * pow5(1.0 - q);
-        }
+        double w = pow5(positivePart(3.0 - q));
+        w -= 6.0 * pow5(positivePart(2.0 - q));
+        w += 15.0 * pow5(positivePart(1.0 - q));
         return alpha_ * w;
     }
 
     /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
     double F(double r) const {
         const double q = r * invH_;
-        if (q >= 3.0) {
-            return 0.0;
-        }
         const double c = alpha_ * invH_ * invH_;
-        if (q == 0.0) {
-            return -120.0 * c; // the limit of dW/dq / q: d^2W/dq^2 at q = 0
-        }
-        double dWdq = pow4(3.0 - q);
-        if (q < 2.0) {
-            dWdq -= 6.0 * pow4(2.0 - q);
-        }
-        if (q < 1.0) {
-            dWdq += 15.0 * pow4(1.0 - q);
-        }
-        return -5.0 * c * dWdq / q;
+        double dWdq = pow4(positivePart(3.0 - q));
+        dWdq -= 6.0 * pow4(positivePart(2.0 - q));
+        dWdq += 15.0 * pow4(positivePart(1.0 - q));
+        const double f = -5.0 * c * dWdq / (q > 0.0 ? q : 1.0);
+        return q > 0.0 ? f : -120.0 * c; // at q = 0 the limit of dW/dq / q: d^2W/dq^2
     }
 
 private:

@@ -36,10 +36,7 @@ public:
     /// W(r) [m^-d]
     double W(double r) const {
         const double q = r * invH_;
-        if (q >= 2.0) {
-            return 0.0;
-        }
-        const double t = 1.0 - 0.5 * q;
+        const double t = positivePart(1.0 - 0.5 * q); // 0 from q = 2 on
         const double t2 = t * t;
         return alpha_ * t2 * t2 * (2.0 * q + 1.0);
     }
@@ -47,10 +44,7 @@ public:
     /// F(r) = (1/r) dW/dr, so that grad_a W_ab = F(r_ab) r_ab; finite at r = 0 [m^-(d+2)]
     double F(double r) const {
         const double q = r * invH_;
-        if (q >= 2.0) {
-            return 0.0;
-        }
-        const double t = 1.0 - 0.5 * q;
+        const double t = positivePart(1.0 - 0.5 * q); // 0 from q = 2 on
         return -5.0 * alpha_ * invH_ * invH_ * t * t * t;
     }
 
