@@ -202,7 +202,7 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
             for (int a = 0; a < Dim; ++a) {
                 double d = c0[a] - x[Dim * s + a];
                 if constexpr (periodic) {
-                    d -= period[a] * roundToNearest(d * invPeriod[a]);
+                    d = minimumImage(d, period[a], invPeriod[a]);
                 }
                 d2 += d * d;
             }
@@ -238,9 +238,10 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
         const double t = (xi[k] - origin_[k]) * invCellSize_[k];
         const double u = t - std::floor(t); // where xi sits in its cell, in [0, 1]
         for (long d = -w; d <= w; ++d) {
+            // d - u >= 0 for d >= 1, u - d - 1 = u + |d| - 1 >= 0 for d <= -1
             const double g = d > 0 ? (static_cast<double>(d) - u)
                                    : (d < 0 ? (u - static_cast<double>(d) - 1.0) : 0.0);
-            gap2[k][d + w] = std::max(g, 0.0) * std::max(g, 0.0) * cellSize_[k] * cellSize_[k];
+            gap2[k][d + w] = g * g * cellSize_[k] * cellSize_[k];
         }
     }
     const auto scanRow = [&](std::array<long, Dim> row, double across2) {

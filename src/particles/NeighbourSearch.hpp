@@ -40,6 +40,12 @@ inline double roundToNearest(double x) {
     return (x + shift) - shift;
 }
 
+/// The minimum image of a separation d along a periodic direction of period L (1/L given): d
+/// less the nearest whole number of periods. With L = 0 and 1/L = 0, d itself.
+inline double minimumImage(double d, double period, double inversePeriod) {
+    return d - period * roundToNearest(d * inversePeriod);
+}
+
 /// The box a case lives in, and which of its directions wrap around.
 template <int Dim>
 struct PeriodicDomain {
@@ -101,7 +107,7 @@ public:
         }
         for (int k = 0; k < Dim; ++k) {
             if (periodic_[k]) {
-                d[k] -= period_[k] * roundToNearest(d[k] * invPeriod_[k]);
+                d[k] = minimumImage(d[k], period_[k], invPeriod_[k]);
             }
         }
         return d;
