@@ -139,7 +139,7 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
     }
 
     // Counting sort by cell: stable, so equal cells keep index order.
-    cellStart_.assign(static_cast<std::size_t>(total) + 1, 0);
+    cellStart_.assign(static_cast<std::size_t>(total) + 1, Index{0});
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         ++cellStart_[cellOfParticle_[i] + 1];
     }
@@ -156,16 +156,18 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
     }
     cellStart_[0] = 0;
 
-    sortedPosition_.resize(positions.size());
-#pragma omp parallel for schedule(static)
+    // Particles already in cell order need no sorted copy of their positions.
+    bool identity = true;
+#pragma omp parallel for schedule(static) reduction(&& : identity)
     for (std::ptrdiff_t s = 0; s < n; ++s) {
-        sortedPosition_[s] = positions[sortedIndex_[s]];
+        identity = identity && sortedIndex_[s] == static_cast<std::size_t>(s);
     }
+    inCellOrder_ = identity;
 }
 
 template <int Dim>
-std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi,
-                                                    std::vector<Index>& buffer, std::size_t count,
+std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi, const Vec* sorted,
+                                                    std::vector<Index>* buffer, std::size_t count,
                                                     bool onlyActive) const {
     const auto c = cellCoordinates(xi);
     // Rows of cells along x are contiguous in the cell order, so the three cells of a stencil
@@ -178,13 +180,14 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
     for (int k = 0; k < Dim; ++k) {
         centre[k] = xi[k];
     }
-    const auto scan = [&](auto periodicTag, auto onlyActiveTag, std::size_t first,
+    const auto scan = [&](auto periodicTag, auto onlyActiveTag, auto storeTag, std::size_t first,
                           std::size_t last) {
         constexpr bool periodic = decltype(periodicTag)::value;
         constexpr bool activeOnly = decltype(onlyActiveTag)::value;
-        Index* const out = buffer.data();
+        constexpr bool store = decltype(storeTag)::value;
+        Index* const out = store ? buffer->data() : nullptr;
         const std::size_t* const index = sortedIndex_.data();
-        const double* const x = sortedPosition_.data()->data();
+        const double* const x = sorted->data();
         const std::uint8_t* const active = sortedActive_.data();
         const double r2 = radius2_;
         const std::array<double, Dim> c0 = centre;
@@ -197,7 +200,9 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
         std::size_t k = count;
         for (std::size_t s = first; s < last; ++s) {
             const std::size_t j = index[s];
-            out[k] = static_cast<Index>(j);
+            if constexpr (store) {
+                out[k] = static_cast<Index>(j);
+            }
             double d2 = 0.0;
             for (int a = 0; a < Dim; ++a) {
                 double d = c0[a] - x[Dim * s + a];
@@ -215,15 +220,24 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
         count = k;
     };
     const auto scanRange = [&](std::size_t first, std::size_t last) {
-        if (count + (last - first) > buffer.size()) {
-            buffer.resize(std::max(2 * buffer.size(), count + (last - first) + 1024));
-        }
         using yes = std::true_type;
         using no = std::false_type;
+        const auto withStore = [&](auto periodicTag, auto onlyActiveTag) {
+            if (buffer == nullptr) {
+                scan(periodicTag, onlyActiveTag, no{}, first, last);
+                return;
+            }
+            // Every candidate is written: room for all of them, a quarter more when it grows.
+            if (count + (last - first) > buffer->size()) {
+                buffer->resize(
+                    std::max(buffer->size() + buffer->size() / 4, count + (last - first) + 1024));
+            }
+            scan(periodicTag, onlyActiveTag, yes{}, first, last);
+        };
         if (anyPeriodic_) {
-            onlyActive ? scan(yes{}, yes{}, first, last) : scan(yes{}, no{}, first, last);
+            onlyActive ? withStore(yes{}, yes{}) : withStore(yes{}, no{});
         } else {
-            onlyActive ? scan(no{}, yes{}, first, last) : scan(no{}, no{}, first, last);
+            onlyActive ? withStore(no{}, yes{}) : withStore(no{}, no{});
         }
     };
     // Only the cells of the stencil that come within the radius of xi are scanned: gap2[k][d]
@@ -311,15 +325,22 @@ void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions,
 
 template <int Dim>
 void NeighbourSearch<Dim>::adoptCellOrder() {
-    // Particle i is now the old sortedIndex_[i]: cells and cell ranges stay as they are.
+    // Particle i is now the old sortedIndex_[i]: cell ranges stay as they are, and the
+    // particles of cell c are cellStart_[c] .. cellStart_[c + 1] - 1.
     const auto n = static_cast<std::ptrdiff_t>(sortedIndex_.size());
-    scratchCells_.resize(cellOfParticle_.size());
+    const auto cells = static_cast<long>(cellCount());
+#pragma omp parallel for schedule(static)
+    for (long c = 0; c < cells; ++c) {
+        for (std::size_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
+            cellOfParticle_[s] = c;
+        }
+    }
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t s = 0; s < n; ++s) {
-        scratchCells_[s] = cellOfParticle_[sortedIndex_[s]];
         sortedIndex_[s] = static_cast<std::size_t>(s);
     }
-    cellOfParticle_.swap(scratchCells_);
+    inCellOrder_ = true;
+    sortedPosition_ = {}; // the particles' own positions serve from now on
 }
 
 template <int Dim>
@@ -395,44 +416,66 @@ void NeighbourSearch<Dim>::markCellsNearActive() {
 template <int Dim>
 void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool useKinds) {
     const std::size_t n = positions.size();
-    lists_.resize(n);
-    threadBuffers_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-    offsetScratch_.resize(threadBuffers_.size());
+    const auto m = static_cast<std::ptrdiff_t>(n);
+    // Candidates are read in cell order: the positions themselves once they are in it, else a
+    // sorted copy of them.
+    if (!inCellOrder_) {
+        sortedPosition_.resize(n);
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t s = 0; s < m; ++s) {
+            sortedPosition_[s] = positions[sortedIndex_[s]];
+        }
+    }
+    start_.resize(n);
+    const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+    threadBuffers_.resize(std::max(threadBuffers_.size(), threads));
+    blocks_.assign(threads, Block{});
     entries_ = 0;
 
-    // Each thread fills its own buffer for one contiguous block of particles; the lists point
-    // into those buffers, so nothing is copied. Particles are visited in cell order.
+    // Each thread fills its own buffer for one contiguous block of particles (by index: in cell
+    // order once they are in it); start_ says where each list starts in it. A thread whose
+    // buffer is still empty counts its block's entries first and sizes the buffer to them.
+    const Vec* const sorted = inCellOrder_ ? positions.data() : sortedPosition_.data();
     std::size_t entries = 0;
-#pragma omp parallel reduction(+ : entries)
+    bool tooMany = false;
+#pragma omp parallel reduction(+ : entries) reduction(|| : tooMany)
     {
         const auto t = static_cast<std::size_t>(omp_get_thread_num());
         const auto nt = static_cast<std::size_t>(omp_get_num_threads());
         const std::size_t first = n * t / nt;
         const std::size_t last = n * (t + 1) / nt;
-        auto& buffer = threadBuffers_[t]; // only grows; `count` entries are in use
-        std::vector<std::size_t>& offsets = offsetScratch_[t];
-        offsets.resize(last - first + 1);
-        std::size_t count = 0;
-        for (std::size_t s = first; s < last; ++s) {
-            const std::size_t i = sortedIndex_[s];
-            offsets[s - first] = count;
+        auto& buffer = threadBuffers_[t];
+        const auto listOf = [&](std::size_t i, std::vector<Index>* out, std::size_t count) {
             const bool passive = useKinds && active_[i] == 0;
             if (!passive || nearActive_[cellOfParticle_[i]] != 0) {
-                count = collectNeighbours(i, positions[i], buffer, count, passive);
+                count = collectNeighbours(i, positions[i], sorted, out, count, passive);
             }
+            return count;
+        };
+        if (buffer.empty()) {
+            std::size_t needed = 0;
+            for (std::size_t i = first; i < last; ++i) {
+                needed = listOf(i, nullptr, needed);
+            }
+            buffer.resize(needed + needed / 20 + 4096);
         }
-        offsets[last - first] = count;
-        for (std::size_t s = first; s < last; ++s) {
-            lists_[sortedIndex_[s]] = {buffer.data() + offsets[s - first],
-                                       offsets[s + 1 - first] - offsets[s - first]};
+        std::size_t count = 0;
+        for (std::size_t i = first; i < last; ++i) {
+            start_[i] = static_cast<Index>(count);
+            count = listOf(i, &buffer, count);
         }
+        tooMany = count > std::numeric_limits<Index>::max();
+        blocks_[t] = {first, last, buffer.data(), count};
         entries += count;
+    }
+    if (tooMany) {
+        throw std::length_error(
+            "NeighbourSearch: more than 2^32 neighbour entries in one thread's block");
     }
     entries_ = entries;
     ++listings_;
     if (skin_ > 0.0) {
         listed_.resize(n);
-        const auto m = static_cast<std::ptrdiff_t>(n);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < m; ++i) {
             listed_[i] = positions[i];
@@ -443,17 +486,13 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool use
 template <int Dim>
 std::size_t NeighbourSearch<Dim>::memoryBytes() const {
     std::size_t bytes =
-        cellOfParticle_.capacity() * sizeof(long) + cellStart_.capacity() * sizeof(std::size_t) +
+        cellOfParticle_.capacity() * sizeof(long) + cellStart_.capacity() * sizeof(Index) +
         sortedIndex_.capacity() * sizeof(std::size_t) + sortedPosition_.capacity() * sizeof(Vec) +
-        lists_.capacity() * sizeof(List) + listed_.capacity() * sizeof(Vec) +
-        scratchCells_.capacity() * sizeof(long) + sortedActive_.capacity() +
-        cellActive_.capacity() + nearActive_.capacity() + scratchActive_.capacity() +
-        active_.capacity();
+        start_.capacity() * sizeof(Index) + blocks_.capacity() * sizeof(Block) +
+        listed_.capacity() * sizeof(Vec) + sortedActive_.capacity() + cellActive_.capacity() +
+        nearActive_.capacity() + scratchActive_.capacity() + active_.capacity();
     for (const auto& b : threadBuffers_) {
         bytes += b.capacity() * sizeof(Index);
-    }
-    for (const auto& o : offsetScratch_) {
-        bytes += o.capacity() * sizeof(std::size_t);
     }
     return bytes;
 }

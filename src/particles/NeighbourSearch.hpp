@@ -10,8 +10,11 @@
 // that come within the radius of the particle (a third fewer candidates). findNeighbours() then
 // stores, for every particle i, the indices j != i with |r_i - r_j| < radius (minimum image
 // across periodic directions). Each thread keeps the lists of one block of particles in its own
-// buffer. Buffers only grow: a step with as many particles and pairs as the last allocates
-// nothing.
+// buffer, one after the other, and each particle holds where its list starts (4 bytes). The
+// first listing counts the pairs before it stores them, so that the buffers hold what the lists
+// need and 5 % more; they only grow (by a quarter when they must), so a step with as many
+// particles and pairs as the last allocates nothing. After adoptCellOrder() the scan reads the
+// caller's positions, which are then in cell order, instead of a sorted copy of them.
 //
 // Periodic directions need a period of at least 3 search radii (so that a particle meets at most
 // one image of another, and the cell stencil holds distinct cells).
@@ -94,7 +97,13 @@ public:
     /// Neighbours j of particle i (j != i, distance < radius + skin), after findNeighbours();
     /// valid until the next findNeighbours().
     std::span<const Index> neighbours(std::size_t i) const {
-        return {lists_[i].begin, lists_[i].count};
+        std::size_t t = 0;
+        while (i >= blocks_[t].last) {
+            ++t;
+        }
+        const Block& b = blocks_[t];
+        const std::size_t end = i + 1 < b.last ? start_[i + 1] : b.count;
+        return {b.entries + start_[i], end - start_[i]};
     }
     /// Total number of (i, j) entries: each pair counts twice.
     std::size_t entryCount() const { return entries_; }
@@ -123,6 +132,8 @@ public:
     /// The listing radius: the search radius plus the skin.
     double radius() const { return radius_; }
     std::size_t cellCount() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
+    /// Whether the particles are in cell order (adoptCellOrder() since the last build()).
+    bool inCellOrder() const { return inCellOrder_; }
     /// Bytes held by the search structures (capacity, not size).
     std::size_t memoryBytes() const;
 
@@ -130,15 +141,21 @@ private:
     std::array<long, Dim> cellCoordinates(const Vec& x) const;
     long linearCell(const std::array<long, Dim>& c) const;
     /// Writes the neighbours of particle i into buffer[count ...] (only kind-0 ones when
-    /// `onlyActive`), growing the buffer when needed, and returns the new count.
-    std::size_t collectNeighbours(std::size_t i, const Vec& xi, std::vector<Index>& buffer,
-                                  std::size_t count, bool onlyActive) const;
+    /// `onlyActive`), growing the buffer when needed, and returns the new count; with no buffer,
+    /// only counts them. `sorted`: the positions in cell order.
+    std::size_t collectNeighbours(std::size_t i, const Vec& xi, const Vec* sorted,
+                                  std::vector<Index>* buffer, std::size_t count,
+                                  bool onlyActive) const;
     /// nearActive_ from cellActive_: whether a kind-0 particle is in the stencil of each cell.
     void markCellsNearActive();
     void fillLists(const std::vector<Vec>& positions, bool useKinds);
 
-    struct List {
-        const Index* begin = nullptr;
+    /// The lists of particles [first, last) in one thread's buffer: `count` entries from
+    /// `entries`.
+    struct Block {
+        std::size_t first = 0;
+        std::size_t last = 0;
+        const Index* entries = nullptr;
         std::size_t count = 0;
     };
 
@@ -157,18 +174,18 @@ private:
     std::array<long, Dim> cells_{};
 
     std::vector<long> cellOfParticle_;
-    std::vector<long> scratchCells_;
-    std::vector<std::size_t> cellStart_; ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
+    std::vector<Index> cellStart_; ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
     std::vector<std::size_t> sortedIndex_;
-    std::vector<Vec> sortedPosition_;        ///< positions in cell order, for contiguous reads
+    bool inCellOrder_ = false;               ///< sortedIndex_ is the identity (adoptCellOrder)
+    std::vector<Vec> sortedPosition_;        ///< positions in cell order, when they are not in it
     std::vector<std::uint8_t> sortedActive_; ///< kind 0, in cell order (lists with kinds)
     std::vector<std::uint8_t> cellActive_;   ///< the cell holds a kind-0 particle
     std::vector<std::uint8_t> nearActive_;   ///< a cell of the cell's stencil holds one
     std::vector<std::uint8_t> scratchActive_;
-    std::vector<std::uint8_t> active_;              ///< kind 0, by particle
-    std::vector<List> lists_;                       ///< neighbours of i, inside one thread's buffer
+    std::vector<std::uint8_t> active_; ///< kind 0, by particle
+    std::vector<Index> start_;  ///< where the list of particle i starts in its block's buffer
+    std::vector<Block> blocks_; ///< one per thread of the last listing, by particle
     std::vector<std::vector<Index>> threadBuffers_; ///< each thread's block of lists
-    std::vector<std::vector<std::size_t>> offsetScratch_;
     std::size_t entries_ = 0;
 };
 

@@ -6,26 +6,70 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 namespace sluice::particles {
 
-/// Gathers `field` so that the new element i is the old element order[i], through `scratch`
-/// (which keeps its capacity, so a permutation every step allocates nothing after the first).
-/// `order` is a permutation, or a shorter list of the elements to keep.
-template <class T>
-void applyOrder(std::vector<T>& field, std::vector<T>& scratch,
-                const std::vector<std::size_t>& order) {
-    scratch.resize(order.size());
-    const auto n = static_cast<std::ptrdiff_t>(order.size());
+/// Permutes the particles' arrays one after the other through one buffer: a field is gathered
+/// into it and copied back, so that a single buffer the size of the largest field serves every
+/// array of any trivially copyable type (it keeps its capacity, so a permutation every step
+/// allocates nothing after the first).
+class GatherBuffer {
+public:
+    /// The new field[i] is the old field[order[i]]; `order` is a permutation, or a shorter list
+    /// of the elements to keep.
+    template <class T>
+    void apply(std::vector<T>& field, const std::vector<std::size_t>& order) {
+        constexpr std::size_t size = bytesOf<T>();
+        bytes_.resize(std::max(bytes_.size(), order.size() * size));
+        std::byte* const buffer = bytes_.data();
+        const auto n = static_cast<std::ptrdiff_t>(order.size());
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        scratch[i] = field[order[i]];
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            std::memcpy(buffer + i * size, storage(field[order[i]]), size);
+        }
+        field.resize(order.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t i = 0; i < n; ++i) {
+            std::memcpy(storage(field[i]), buffer + i * size, size);
+        }
     }
-    field.swap(scratch);
-}
+
+    std::size_t capacityBytes() const {
+        return bytes_.capacity();
+    }
+
+private:
+    /// The bytes of a value: a number's own, a fixed-size Eigen vector's coefficients (Eigen's
+    /// matrices are not trivially copyable, their coefficients are).
+    template <class T>
+    static constexpr std::size_t bytesOf() {
+        if constexpr (std::is_trivially_copyable_v<T>) {
+            return sizeof(T);
+        } else {
+            using Scalar = typename T::Scalar;
+            static_assert(std::is_trivially_copyable_v<Scalar> && T::SizeAtCompileTime > 0,
+                          "a field of numbers or of fixed-size Eigen vectors");
+            return sizeof(Scalar) * T::SizeAtCompileTime;
+        }
+    }
+    template <class T>
+    static auto* storage(T& x) {
+        if constexpr (std::is_trivially_copyable_v<std::remove_const_t<T>>) {
+            return &x;
+        } else {
+            return x.data();
+        }
+    }
+
+    std::vector<std::byte> bytes_;
+};
 
 /// The `kind` array of the case format.
 enum class Kind : std::int32_t { fluid = 0, wall = 1, movingWall = 2 };
@@ -69,21 +113,34 @@ public:
 
     Kind kindOf(std::size_t i) const { return static_cast<Kind>(kind[i]); }
 
-    /// Permutes every field so that the new particle i is the old particle order[i].
-    /// Scratch buffers are kept, so a reorder every step allocates nothing after the first.
-    void reorder(const std::vector<std::size_t>& order) {
+    /// Permutes every field so that the new particle i is the old particle order[i], through
+    /// `buffer` (which the caller's own per-particle arrays can share).
+    void reorder(const std::vector<std::size_t>& order, GatherBuffer& buffer) {
         if (order.size() != size()) {
             throw std::invalid_argument("ParticleSet::reorder: permutation of the wrong size");
         }
-        gather(order);
+        gather(order, buffer);
+    }
+    void reorder(const std::vector<std::size_t>& order) {
+        GatherBuffer buffer;
+        reorder(order, buffer);
     }
 
     /// Keeps the particles `kept` (indices, in the order given) and drops the others.
-    void keep(const std::vector<std::size_t>& kept) {
+    void keep(const std::vector<std::size_t>& kept, GatherBuffer& buffer) {
         if (kept.size() > size()) {
             throw std::invalid_argument("ParticleSet::keep: more particles kept than there are");
         }
-        gather(kept);
+        gather(kept, buffer);
+    }
+    void keep(const std::vector<std::size_t>& kept) {
+        GatherBuffer buffer;
+        keep(kept, buffer);
+    }
+
+    /// Gives back what the fields hold beyond their size (a set filled by add()).
+    void shrinkToFit() {
+        forEachField([](auto& field) { field.shrink_to_fit(); });
     }
 
     /// Every field has the same length.
@@ -94,14 +151,8 @@ public:
     }
 
 private:
-    void gather(const std::vector<std::size_t>& order) {
-        applyOrder(position, scratchVec_, order);
-        applyOrder(velocity, scratchVec_, order);
-        applyOrder(density, scratchDouble_, order);
-        applyOrder(pressure, scratchDouble_, order);
-        applyOrder(mass, scratchDouble_, order);
-        applyOrder(kind, scratchInt_, order);
-        applyOrder(id, scratchId_, order);
+    void gather(const std::vector<std::size_t>& order, GatherBuffer& buffer) {
+        forEachField([&](auto& field) { buffer.apply(field, order); });
     }
 
     template <class F>
@@ -114,11 +165,6 @@ private:
         f(kind);
         f(id);
     }
-
-    std::vector<Vec> scratchVec_;
-    std::vector<double> scratchDouble_;
-    std::vector<std::int32_t> scratchInt_;
-    std::vector<std::int64_t> scratchId_;
 };
 
 } // namespace sluice::particles

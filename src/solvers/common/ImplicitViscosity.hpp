@@ -106,15 +106,15 @@ public:
                  const std::vector<Vec>& wallVelocity, double dt);
 
     /// Keeps the warm start with its particles after set.reorder(order).
-    void reorder(const std::vector<std::size_t>& order) {
+    void reorder(const std::vector<std::size_t>& order, particles::GatherBuffer& buffer) {
         if (change_.size() == order.size()) {
-            particles::applyOrder(change_, scratch_, order);
+            buffer.apply(change_, order);
         }
     }
     /// Keeps the warm start of the particles kept by set.keep(kept).
-    void keep(const std::vector<std::size_t>& kept) {
+    void keep(const std::vector<std::size_t>& kept, particles::GatherBuffer& buffer) {
         if (!change_.empty()) {
-            particles::applyOrder(change_, scratch_, kept);
+            buffer.apply(change_, kept);
         }
     }
     /// The viscous acceleration (v^{n+1} - v*) / dt of the last step, per particle (the warm

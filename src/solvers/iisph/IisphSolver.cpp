@@ -44,6 +44,7 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     , fixedDeltaT_(data.sph.time.fixedDeltaT)
     , time_(data.start.time)
     , regions_(data.start.extras.regions) {
+    set_.shrinkToFit(); // a set made by add() holds up to twice its size
     const auto& sph = data.sph;
     refuseCombinations(sph);
     implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
@@ -285,9 +286,9 @@ void IisphSolver<Dim, Kernel>::removeEscapedParticles() {
     if (!kept) {
         return;
     }
-    set_.keep(*kept);
+    set_.keep(*kept, gather_);
     if (implicitViscosity_) {
-        implicitViscosity_->keep(*kept);
+        implicitViscosity_->keep(*kept, gather_);
     }
     fields_.resize(set_.size());
     viscousVelocity_.resize(set_.size(), Vec::Zero());
@@ -310,9 +311,9 @@ void IisphSolver<Dim, Kernel>::updateNeighbours() {
     if (wroteState_ || !search_.listsHold(set_.position)) {
         wroteState_ = false;
         search_.build(set_.position);
-        set_.reorder(search_.cellOrder());
+        set_.reorder(search_.cellOrder(), gather_);
         if (implicitViscosity_) {
-            implicitViscosity_->reorder(search_.cellOrder());
+            implicitViscosity_->reorder(search_.cellOrder(), gather_);
         }
         search_.adoptCellOrder();
         search_.listNeighbours(set_.position, set_.kind);

@@ -113,7 +113,8 @@ private:
     double latticeKernelSum() const;
 
     particles::ParticleSet<Dim> set_;
-    std::ostream* log_; ///< for the warnings of the step
+    particles::GatherBuffer gather_; ///< through which the particles' arrays are put in order
+    std::ostream* log_;              ///< for the warnings of the step
     IisphFields<Dim> fields_;
     PairKernels<Dim> pairKernels_;
     WallExtrapolation walls_;

@@ -53,6 +53,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , fixedDeltaT_(data.sph.time.fixedDeltaT)
     , time_(data.start.time)
     , regions_(data.start.extras.regions) {
+    set_.shrinkToFit(); // a set made by add() holds up to twice its size
     const auto& sph = data.sph;
     refuseCombinations(sph);
     shifting_ = models::createShifting(sph.section("particleShifting"));
@@ -359,11 +360,11 @@ void WcsphSolver<Dim, Kernel>::removeEscapedParticles() {
     if (!kept) {
         return;
     }
-    set_.keep(*kept);
-    particles::applyOrder(acceleration_, scratchVec_, *kept);
-    particles::applyOrder(densityRate_, scratchDouble_, *kept);
+    set_.keep(*kept, gather_);
+    gather_.apply(acceleration_, *kept);
+    gather_.apply(densityRate_, *kept);
     if (implicitViscosity_) {
-        implicitViscosity_->keep(*kept);
+        implicitViscosity_->keep(*kept, gather_);
     }
     const std::size_t n = set_.size();
     viscousVelocity_.resize(n, Vec::Zero());
@@ -386,11 +387,11 @@ void WcsphSolver<Dim, Kernel>::putInCellOrder() {
     const solvers::StageTimer timer(stageTimes_.neighbours);
     search_.build(set_.position);
     const auto& order = search_.cellOrder();
-    set_.reorder(order);
-    particles::applyOrder(acceleration_, scratchVec_, order);
-    particles::applyOrder(densityRate_, scratchDouble_, order);
+    set_.reorder(order, gather_);
+    gather_.apply(acceleration_, order);
+    gather_.apply(densityRate_, order);
     if (implicitViscosity_) {
-        implicitViscosity_->reorder(order);
+        implicitViscosity_->reorder(order, gather_);
     }
     search_.adoptCellOrder();
 }
@@ -478,11 +479,11 @@ void WcsphSolver<Dim, Kernel>::updateNeighbours() {
     // reorder instead of binning the particles a second time).
     search_.build(set_.position);
     const auto& order = search_.cellOrder();
-    set_.reorder(order);
-    particles::applyOrder(acceleration_, scratchVec_, order);
-    particles::applyOrder(densityRate_, scratchDouble_, order); // for output only
+    set_.reorder(order, gather_);
+    gather_.apply(acceleration_, order);
+    gather_.apply(densityRate_, order); // for output only
     if (implicitViscosity_) {
-        implicitViscosity_->reorder(order);
+        implicitViscosity_->reorder(order, gather_);
     }
     search_.adoptCellOrder();
     search_.listNeighbours(set_.position, set_.kind);

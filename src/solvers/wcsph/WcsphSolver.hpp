@@ -133,9 +133,8 @@ private:
     std::vector<Vec> viscousVelocity_; ///< what the viscous terms see of each particle
     std::vector<double> pOverRho2_;    ///< P / rho^2, P absolute
     std::vector<double> tensileR_;     ///< R_a (Eq. 3-17)
-    std::vector<Vec> scratchVec_;
+    particles::GatherBuffer gather_;   ///< through which the particles' arrays are put in order
     models::ShiftScratch<Dim> shiftScratch_;
-    std::vector<double> scratchDouble_;
     Snapshot good_;
 
     Kernel W_;

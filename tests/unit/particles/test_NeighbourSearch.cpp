@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <set>
 #include <stdexcept>
@@ -381,4 +382,78 @@ TEST(NeighbourSearch, RoundToNearestIsNearbyint) {
     for (const double x : xs) {
         ASSERT_EQ(roundToNearest(x), std::nearbyint(x)) << x;
     }
+}
+
+// The first listing sizes each thread's buffer to its pairs; a later listing with four times as
+// many pairs must grow the buffers (by a quarter at a time) and still list every pair, as a
+// search that lists the dense cloud first does.
+TEST(NeighbourSearch, ListsOutgrowingTheFirstListingsBuffersStayRight) {
+    const auto sparse = randomCloud<2>(4000, 1.0, 11);
+    std::vector<Vec<2>> dense = sparse;
+    for (auto& p : dense) {
+        p *= 0.5; // the same particles in a quarter of the area
+    }
+    NeighbourSearch<2> search(0.04);
+    search.findNeighbours(sparse);
+    const std::size_t sparseEntries = search.entryCount();
+    search.findNeighbours(dense);
+    NeighbourSearch<2> fresh(0.04);
+    fresh.findNeighbours(dense);
+    EXPECT_GT(search.entryCount(), 3 * sparseEntries);
+    ASSERT_EQ(search.entryCount(), fresh.entryCount());
+    for (std::size_t i = 0; i < dense.size(); ++i) {
+        const auto a = search.neighbours(i);
+        const auto b = fresh.neighbours(i);
+        ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "particle " << i;
+    }
+    compareWithBruteForce<2>(dense, 0.04, std::nullopt);
+}
+
+// One GatherBuffer permutes arrays of every type in turn: each field's new element i is its old
+// element order[i], the inverse permutation brings every field back, and keep() drops the others.
+TEST(ParticleSet, ReorderAndKeepThroughOneGatherBuffer) {
+    ParticleSet<3> set;
+    std::vector<Eigen::Vector3d> extra;
+    const std::size_t n = 1000;
+    for (std::size_t i = 0; i < n; ++i) {
+        const double s = static_cast<double>(i);
+        set.add(Eigen::Vector3d(s, 2 * s, 3 * s), Eigen::Vector3d(-s, 0, s), 1000 + s, s, 1 + s,
+                i % 3 ? Kind::fluid : Kind::wall, static_cast<std::int64_t>(10 * i));
+        extra.emplace_back(s, s, -s);
+    }
+    const ParticleSet<3> original = set;
+    std::vector<std::size_t> order(n);
+    std::mt19937 rng(12);
+    std::iota(order.begin(), order.end(), 0);
+    std::shuffle(order.begin(), order.end(), rng);
+    GatherBuffer buffer;
+    set.reorder(order, buffer);
+    buffer.apply(extra, order);
+    ASSERT_TRUE(set.consistent());
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t o = order[i];
+        ASSERT_EQ(set.position[i], original.position[o]);
+        ASSERT_EQ(set.velocity[i], original.velocity[o]);
+        ASSERT_EQ(set.density[i], original.density[o]);
+        ASSERT_EQ(set.pressure[i], original.pressure[o]);
+        ASSERT_EQ(set.mass[i], original.mass[o]);
+        ASSERT_EQ(set.kind[i], original.kind[o]);
+        ASSERT_EQ(set.id[i], original.id[o]);
+        ASSERT_EQ(extra[i], Eigen::Vector3d(o, o, -1.0 * o));
+    }
+    EXPECT_EQ(buffer.capacityBytes(), n * sizeof(Eigen::Vector3d)); // the largest field's size
+    std::vector<std::size_t> inverse(n);
+    for (std::size_t i = 0; i < n; ++i) {
+        inverse[order[i]] = i;
+    }
+    set.reorder(inverse, buffer);
+    EXPECT_EQ(set.position, original.position);
+    EXPECT_EQ(set.id, original.id);
+    EXPECT_EQ(set.kind, original.kind);
+    const std::vector<std::size_t> kept{999, 3, 500};
+    set.keep(kept, buffer);
+    ASSERT_EQ(set.size(), 3u);
+    ASSERT_TRUE(set.consistent());
+    EXPECT_EQ(set.id, (std::vector<std::int64_t>{9990, 30, 5000}));
+    EXPECT_EQ(set.density[1], 1003.0);
 }
