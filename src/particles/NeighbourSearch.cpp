@@ -110,7 +110,8 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
         }
         total *= cells_[k];
     }
-    if (total > 512 * std::max<long>(n, 1024)) {
+    if (total > 512 * std::max<long>(n, 1024) ||
+        total >= static_cast<long>(std::numeric_limits<Index>::max())) {
         throw std::runtime_error("NeighbourSearch: the particles' bounding box needs " +
                                  std::to_string(total) + " cells for " + std::to_string(n) +
                                  " particles; a particle has probably left the domain");
@@ -122,9 +123,9 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
     std::ptrdiff_t firstOutside = n;
 #pragma omp parallel for schedule(static) reduction(min : firstOutside)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        cellOfParticle_[i] =
-            positions[i].allFinite() ? linearCell(cellCoordinates(positions[i])) : -1;
-        if (cellOfParticle_[i] < 0) {
+        const long cell = positions[i].allFinite() ? linearCell(cellCoordinates(positions[i])) : -1;
+        cellOfParticle_[i] = static_cast<Index>(std::max<long>(cell, 0));
+        if (cell < 0) {
             firstOutside = std::min(firstOutside, i);
         }
     }
@@ -149,7 +150,7 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
     sortedIndex_.resize(positions.size());
     // cellStart_[c] is used as the insertion cursor of cell c, then restored.
     for (std::ptrdiff_t i = 0; i < n; ++i) {
-        sortedIndex_[cellStart_[cellOfParticle_[i]]++] = static_cast<std::size_t>(i);
+        sortedIndex_[cellStart_[cellOfParticle_[i]]++] = static_cast<Index>(i);
     }
     for (long c = total; c > 0; --c) {
         cellStart_[c] = cellStart_[c - 1];
@@ -160,14 +161,14 @@ void NeighbourSearch<Dim>::build(const std::vector<Vec>& positions) {
     bool identity = true;
 #pragma omp parallel for schedule(static) reduction(&& : identity)
     for (std::ptrdiff_t s = 0; s < n; ++s) {
-        identity = identity && sortedIndex_[s] == static_cast<std::size_t>(s);
+        identity = identity && sortedIndex_[s] == static_cast<Index>(s);
     }
     inCellOrder_ = identity;
 }
 
 template <int Dim>
 std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi, const Vec* sorted,
-                                                    std::vector<Index>* buffer, std::size_t count,
+                                                    Sink& sink, std::size_t count,
                                                     bool onlyActive) const {
     const auto c = cellCoordinates(xi);
     // Rows of cells along x are contiguous in the cell order, so the three cells of a stencil
@@ -185,10 +186,10 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
         constexpr bool periodic = decltype(periodicTag)::value;
         constexpr bool activeOnly = decltype(onlyActiveTag)::value;
         constexpr bool store = decltype(storeTag)::value;
-        Index* const out = store ? buffer->data() : nullptr;
-        const std::size_t* const index = sortedIndex_.data();
+        Index* const out = sink.out;
+        const Index* const index = sortedIndex_.data();
         const double* const x = sorted->data();
-        const std::uint8_t* const active = sortedActive_.data();
+        const std::uint8_t* const active = inCellOrder_ ? active_.data() : sortedActive_.data();
         const double r2 = radius2_;
         const std::array<double, Dim> c0 = centre;
         std::array<double, Dim> period{};
@@ -223,16 +224,15 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
         using yes = std::true_type;
         using no = std::false_type;
         const auto withStore = [&](auto periodicTag, auto onlyActiveTag) {
-            if (buffer == nullptr) {
+            // Every candidate is written: the sink needs room for all of them, else it only
+            // counts from now on.
+            sink.largestRange = std::max(sink.largestRange, last - first);
+            sink.overflowed = sink.overflowed || count + (last - first) > sink.capacity;
+            if (sink.overflowed) {
                 scan(periodicTag, onlyActiveTag, no{}, first, last);
-                return;
+            } else {
+                scan(periodicTag, onlyActiveTag, yes{}, first, last);
             }
-            // Every candidate is written: room for all of them, a quarter more when it grows.
-            if (count + (last - first) > buffer->size()) {
-                buffer->resize(
-                    std::max(buffer->size() + buffer->size() / 4, count + (last - first) + 1024));
-            }
-            scan(periodicTag, onlyActiveTag, yes{}, first, last);
         };
         if (anyPeriodic_) {
             onlyActive ? withStore(yes{}, yes{}) : withStore(yes{}, no{});
@@ -313,7 +313,7 @@ std::size_t NeighbourSearch<Dim>::collectNeighbours(std::size_t i, const Vec& xi
 template <int Dim>
 void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions) {
     build(positions);
-    fillLists(positions, false);
+    fillLists(positions, nullptr);
 }
 
 template <int Dim>
@@ -332,12 +332,12 @@ void NeighbourSearch<Dim>::adoptCellOrder() {
 #pragma omp parallel for schedule(static)
     for (long c = 0; c < cells; ++c) {
         for (std::size_t s = cellStart_[c]; s < cellStart_[c + 1]; ++s) {
-            cellOfParticle_[s] = c;
+            cellOfParticle_[s] = static_cast<Index>(c);
         }
     }
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t s = 0; s < n; ++s) {
-        sortedIndex_[s] = static_cast<std::size_t>(s);
+        sortedIndex_[s] = static_cast<Index>(s);
     }
     inCellOrder_ = true;
     sortedPosition_ = {}; // the particles' own positions serve from now on
@@ -348,34 +348,45 @@ void NeighbourSearch<Dim>::listNeighbours(const std::vector<Vec>& positions,
                                           const std::vector<std::int32_t>& kind) {
     const auto n = static_cast<std::ptrdiff_t>(positions.size());
     active_.resize(positions.size());
-    sortedActive_.resize(positions.size());
-    cellActive_.assign(cellStart_.size() - 1, 0);
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t s = 0; s < n; ++s) {
-        sortedActive_[s] = kind[sortedIndex_[s]] == 0 ? 1 : 0;
-        active_[s] = kind[s] == 0 ? 1 : 0;
+    for (std::ptrdiff_t i = 0; i < n; ++i) {
+        active_[i] = kind[i] == 0 ? 1 : 0;
     }
+    if (inCellOrder_) {
+        sortedActive_ = {};
+    } else {
+        sortedActive_.resize(positions.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t s = 0; s < n; ++s) {
+            sortedActive_[s] = active_[sortedIndex_[s]];
+        }
+    }
+    cellActive_.assign(cellStart_.size() - 1, 0);
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (active_[i] != 0) {
             cellActive_[cellOfParticle_[i]] = 1;
         }
     }
     markCellsNearActive();
-    fillLists(positions, true);
+    fillLists(positions, &kind);
 }
 
 template <int Dim>
 bool NeighbourSearch<Dim>::listsHold(const std::vector<Vec>& positions) const {
-    if (!(skin_ > 0.0) || listed_.size() != positions.size()) {
+    if (!(skin_ > 0.0) || listedCount_ == 0 || listedCount_ != positions.size()) {
         return false;
     }
-    const auto n = static_cast<std::ptrdiff_t>(positions.size());
+    const auto m = static_cast<std::ptrdiff_t>(moving_.size());
     double largest = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : largest)
-    for (std::ptrdiff_t i = 0; i < n; ++i) {
-        largest = std::max(largest, separation(positions[i], listed_[i]).squaredNorm());
+    for (std::ptrdiff_t k = 0; k < m; ++k) {
+        const Vec listed = listedOrigin_ + listed_[k].template cast<double>();
+        largest = std::max(largest, separation(positions[moving_[k]], listed).squaredNorm());
     }
-    return largest <= 0.25 * skin_ * skin_;
+    // The listed positions are single precision: a particle has moved at most the distance
+    // measured plus their largest rounding error.
+    const double allowed = 0.5 * skin_ - listedError_;
+    return allowed > 0.0 && largest <= allowed * allowed;
 }
 
 template <int Dim>
@@ -383,13 +394,17 @@ void NeighbourSearch<Dim>::markCellsNearActive() {
     // cellActive_ dilated by the stencil, one direction at a time: a cell is near a kind-0
     // particle when one is within cellsPerRadius cells of it along every direction.
     const long total = static_cast<long>(cellActive_.size());
-    nearActive_ = cellActive_;
-    scratchActive_.resize(cellActive_.size());
+    // Each pass reads cellActive_ and writes nearActive_; from the second pass on, cellActive_
+    // holds the last pass's result (it is not needed after them).
+    nearActive_.resize(cellActive_.size());
     long stride = 1; // of direction k in the linear cell index
     for (int k = 0; k < Dim; ++k) {
         const long cells = cells_[k];
         const long outer = total / (stride * cells);
-        scratchActive_.swap(nearActive_);
+        if (k > 0) {
+            cellActive_.swap(nearActive_);
+        }
+        const std::uint8_t* const from = cellActive_.data();
 #pragma omp parallel for collapse(2) schedule(static)
         for (long o = 0; o < outer; ++o) {
             for (long c = 0; c < cells; ++c) {
@@ -403,7 +418,7 @@ void NeighbourSearch<Dim>::markCellsNearActive() {
                         } else if (other < 0 || other >= cells) {
                             continue;
                         }
-                        near |= scratchActive_[base + (other - c) * stride + in];
+                        near |= from[base + (other - c) * stride + in];
                     }
                     nearActive_[base + in] = near;
                 }
@@ -414,7 +429,8 @@ void NeighbourSearch<Dim>::markCellsNearActive() {
 }
 
 template <int Dim>
-void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool useKinds) {
+void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions,
+                                     const std::vector<std::int32_t>* kind) {
     const std::size_t n = positions.size();
     const auto m = static_cast<std::ptrdiff_t>(n);
     // Candidates are read in cell order: the positions themselves once they are in it, else a
@@ -433,8 +449,10 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool use
     entries_ = 0;
 
     // Each thread fills its own buffer for one contiguous block of particles (by index: in cell
-    // order once they are in it); start_ says where each list starts in it. A thread whose
-    // buffer is still empty counts its block's entries first and sizes the buffer to them.
+    // order once they are in it); start_ says where each list starts in it. A buffer too small
+    // for the block (always, the first time) is not grown while it is filled: the block's
+    // entries are counted to its end, then the buffer is given back and made anew of that size
+    // and 5 % more, and the block listed again, so that no two buffers of a thread live at once.
     const Vec* const sorted = inCellOrder_ ? positions.data() : sortedPosition_.data();
     std::size_t entries = 0;
     bool tooMany = false;
@@ -445,24 +463,24 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool use
         const std::size_t first = n * t / nt;
         const std::size_t last = n * (t + 1) / nt;
         auto& buffer = threadBuffers_[t];
-        const auto listOf = [&](std::size_t i, std::vector<Index>* out, std::size_t count) {
-            const bool passive = useKinds && active_[i] == 0;
-            if (!passive || nearActive_[cellOfParticle_[i]] != 0) {
-                count = collectNeighbours(i, positions[i], sorted, out, count, passive);
+        const auto listBlock = [&](Sink& sink) {
+            std::size_t count = 0;
+            for (std::size_t i = first; i < last; ++i) {
+                start_[i] = static_cast<Index>(count);
+                const bool passive = kind != nullptr && active_[i] == 0;
+                if (!passive || nearActive_[cellOfParticle_[i]] != 0) {
+                    count = collectNeighbours(i, positions[i], sorted, sink, count, passive);
+                }
             }
             return count;
         };
-        if (buffer.empty()) {
-            std::size_t needed = 0;
-            for (std::size_t i = first; i < last; ++i) {
-                needed = listOf(i, nullptr, needed);
-            }
-            buffer.resize(needed + needed / 20 + 4096);
-        }
-        std::size_t count = 0;
-        for (std::size_t i = first; i < last; ++i) {
-            start_[i] = static_cast<Index>(count);
-            count = listOf(i, &buffer, count);
+        Sink sink{buffer.data(), buffer.size()};
+        std::size_t count = listBlock(sink);
+        while (sink.overflowed) {
+            buffer = {};
+            buffer.resize(count + count / 20 + sink.largestRange + 1024);
+            sink = Sink{buffer.data(), buffer.size()};
+            count = listBlock(sink);
         }
         tooMany = count > std::numeric_limits<Index>::max();
         blocks_[t] = {first, last, buffer.data(), count};
@@ -474,23 +492,49 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions, bool use
     }
     entries_ = entries;
     ++listings_;
+    listedCount_ = n;
     if (skin_ > 0.0) {
-        listed_.resize(n);
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = 0; i < m; ++i) {
-            listed_[i] = positions[i];
+        // Where the particles that can move are (all, or all but the fixed walls), in single
+        // precision from the grid's centre, with the largest rounding error that makes.
+        const auto movable = [&](std::size_t i) {
+            return kind == nullptr || (*kind)[i] != static_cast<std::int32_t>(Kind::wall);
+        };
+        std::size_t movers = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            movers += movable(i) ? 1 : 0;
         }
+        moving_.resize(movers);
+        movers = 0;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (movable(i)) {
+                moving_[movers++] = static_cast<Index>(i);
+            }
+        }
+        for (int k = 0; k < Dim; ++k) {
+            listedOrigin_[k] = origin_[k] + 0.5 * static_cast<double>(cells_[k]) * cellSize_[k];
+        }
+        listed_.resize(movers);
+        const auto count = static_cast<std::ptrdiff_t>(movers);
+        double error = 0.0;
+#pragma omp parallel for schedule(static) reduction(max : error)
+        for (std::ptrdiff_t k = 0; k < count; ++k) {
+            const Vec offset = positions[moving_[k]] - listedOrigin_;
+            listed_[k] = offset.template cast<float>();
+            error = std::max(error, (listed_[k].template cast<double>() - offset).norm());
+        }
+        listedError_ = error;
     }
 }
 
 template <int Dim>
 std::size_t NeighbourSearch<Dim>::memoryBytes() const {
     std::size_t bytes =
-        cellOfParticle_.capacity() * sizeof(long) + cellStart_.capacity() * sizeof(Index) +
-        sortedIndex_.capacity() * sizeof(std::size_t) + sortedPosition_.capacity() * sizeof(Vec) +
+        cellOfParticle_.capacity() * sizeof(Index) + cellStart_.capacity() * sizeof(Index) +
+        sortedIndex_.capacity() * sizeof(Index) + sortedPosition_.capacity() * sizeof(Vec) +
         start_.capacity() * sizeof(Index) + blocks_.capacity() * sizeof(Block) +
-        listed_.capacity() * sizeof(Vec) + sortedActive_.capacity() + cellActive_.capacity() +
-        nearActive_.capacity() + scratchActive_.capacity() + active_.capacity();
+        listed_.capacity() * sizeof(listed_[0]) + sortedActive_.capacity() +
+        cellActive_.capacity() + nearActive_.capacity() + active_.capacity() +
+        moving_.capacity() * sizeof(Index);
     for (const auto& b : threadBuffers_) {
         bytes += b.capacity() * sizeof(Index);
     }

@@ -23,6 +23,11 @@
 // they still hold every pair within radius until some particle has moved s / 2 from where it was
 // when they were listed; listsHold() says whether that is so, so that a solver lists again only
 // then. The extra pairs beyond the radius are the caller's to weigh: every kernel is 0 there.
+// Particles listed with kind 1 (fixed walls) do not move, so only the others' listed positions
+// are kept and watched, in single precision (their rounding error, measured when they are
+// listed, is taken off the half skin: 1e-7 of the grid's size).
+
+#include "particles/ParticleSet.hpp"
 
 #include <Eigen/Core>
 
@@ -70,7 +75,7 @@ public:
     explicit NeighbourSearch(double radius, std::optional<PeriodicDomain<Dim>> domain = {},
                              double skin = 0.0);
 
-    /// Bins `positions` into cells.
+    /// Bins `positions` into cells (at most 2^32 - 1 particles and cells).
     void build(const std::vector<Vec>& positions);
     /// build(), then the neighbour lists of every particle.
     void findNeighbours(const std::vector<Vec>& positions);
@@ -90,7 +95,7 @@ public:
     bool listsHold(const std::vector<Vec>& positions) const;
     /// The next listsHold() is false (a solver lists again after it wrote its state, so that a
     /// restart from that state lists the same pairs in the same order).
-    void forgetLists() { listed_.clear(); }
+    void forgetLists() { listedCount_ = 0; }
     /// How many times the lists were made.
     long listings() const { return listings_; }
 
@@ -127,7 +132,7 @@ public:
     void forEachNeighbourOf(const Vec& point, const std::vector<Vec>& positions, F&& f) const;
 
     /// The permutation that sorts particles by cell (new i = old cellOrder()[i]), after build().
-    const std::vector<std::size_t>& cellOrder() const { return sortedIndex_; }
+    const std::vector<Index>& cellOrder() const { return sortedIndex_; }
 
     /// The listing radius: the search radius plus the skin.
     double radius() const { return radius_; }
@@ -140,15 +145,21 @@ public:
 private:
     std::array<long, Dim> cellCoordinates(const Vec& x) const;
     long linearCell(const std::array<long, Dim>& c) const;
-    /// Writes the neighbours of particle i into buffer[count ...] (only kind-0 ones when
-    /// `onlyActive`), growing the buffer when needed, and returns the new count; with no buffer,
-    /// only counts them. `sorted`: the positions in cell order.
-    std::size_t collectNeighbours(std::size_t i, const Vec& xi, const Vec* sorted,
-                                  std::vector<Index>* buffer, std::size_t count,
-                                  bool onlyActive) const;
+    /// Where collectNeighbours() writes: `capacity` entries from `out`; once they do not hold
+    /// what a scan writes, it only counts.
+    struct Sink {
+        Index* out = nullptr;
+        std::size_t capacity = 0;
+        bool overflowed = false;
+        std::size_t largestRange = 0; ///< the most candidates one scan wrote or counted
+    };
+    /// Writes the neighbours of particle i into sink.out[count ...] (only kind-0 ones when
+    /// `onlyActive`) and returns the new count. `sorted`: the positions in cell order.
+    std::size_t collectNeighbours(std::size_t i, const Vec& xi, const Vec* sorted, Sink& sink,
+                                  std::size_t count, bool onlyActive) const;
     /// nearActive_ from cellActive_: whether a kind-0 particle is in the stencil of each cell.
     void markCellsNearActive();
-    void fillLists(const std::vector<Vec>& positions, bool useKinds);
+    void fillLists(const std::vector<Vec>& positions, const std::vector<std::int32_t>* kind);
 
     /// The lists of particles [first, last) in one thread's buffer: `count` entries from
     /// `entries`.
@@ -162,7 +173,13 @@ private:
     double radius_; ///< the search radius plus the skin
     double radius2_;
     double skin_;
-    std::vector<Vec> listed_; ///< the positions the lists were made of (with a skin)
+    /// Where the moving particles were when listed (with a skin), from listedOrigin_, in single
+    /// precision: no further than listedError_ [m] from there.
+    std::vector<Eigen::Matrix<float, Dim, 1>> listed_;
+    Vec listedOrigin_ = Vec::Zero();
+    double listedError_ = 0.0;
+    std::vector<Index> moving_;   ///< the particles that can move: all but kind 1 (fixed walls)
+    std::size_t listedCount_ = 0; ///< how many particles were listed
     long listings_ = 0;
     std::array<bool, Dim> periodic_{};
     bool anyPeriodic_ = false;
@@ -173,16 +190,15 @@ private:
     Vec invCellSize_ = Vec::Zero();
     std::array<long, Dim> cells_{};
 
-    std::vector<long> cellOfParticle_;
+    std::vector<Index> cellOfParticle_;
     std::vector<Index> cellStart_; ///< particles of cell c: sortedIndex_[cellStart_[c] ..]
-    std::vector<std::size_t> sortedIndex_;
+    std::vector<Index> sortedIndex_;
     bool inCellOrder_ = false;               ///< sortedIndex_ is the identity (adoptCellOrder)
     std::vector<Vec> sortedPosition_;        ///< positions in cell order, when they are not in it
-    std::vector<std::uint8_t> sortedActive_; ///< kind 0, in cell order (lists with kinds)
+    std::vector<std::uint8_t> sortedActive_; ///< kind 0, in cell order, when not in it
     std::vector<std::uint8_t> cellActive_;   ///< the cell holds a kind-0 particle
     std::vector<std::uint8_t> nearActive_;   ///< a cell of the cell's stencil holds one
-    std::vector<std::uint8_t> scratchActive_;
-    std::vector<std::uint8_t> active_; ///< kind 0, by particle
+    std::vector<std::uint8_t> active_;       ///< kind 0, by particle
     std::vector<Index> start_;  ///< where the list of particle i starts in its block's buffer
     std::vector<Block> blocks_; ///< one per thread of the last listing, by particle
     std::vector<std::vector<Index>> threadBuffers_; ///< each thread's block of lists

@@ -16,59 +16,54 @@
 
 namespace sluice::particles {
 
-/// Permutes the particles' arrays one after the other through one buffer: a field is gathered
-/// into it and copied back, so that a single buffer the size of the largest field serves every
-/// array of any trivially copyable type (it keeps its capacity, so a permutation every step
-/// allocates nothing after the first).
+/// Permutes the particles' arrays one after the other through one buffer of one number per
+/// particle: a field of numbers is gathered into it and copied back, a field of fixed-size Eigen
+/// vectors one coefficient at a time (so the buffer never needs more than 8 bytes per particle).
+/// It keeps its capacity, so a permutation every step allocates nothing after the first.
 class GatherBuffer {
 public:
     /// The new field[i] is the old field[order[i]]; `order` is a permutation, or a shorter list
     /// of the elements to keep.
-    template <class T>
-    void apply(std::vector<T>& field, const std::vector<std::size_t>& order) {
-        constexpr std::size_t size = bytesOf<T>();
-        bytes_.resize(std::max(bytes_.size(), order.size() * size));
-        std::byte* const buffer = bytes_.data();
+    template <class T, class Index>
+    void apply(std::vector<T>& field, const std::vector<Index>& order) {
+        if constexpr (std::is_arithmetic_v<T>) {
+            gather(field.data(), 1, order);
+        } else {
+            using Scalar = typename T::Scalar;
+            static_assert(T::SizeAtCompileTime > 0 &&
+                              sizeof(T) == sizeof(Scalar) * T::SizeAtCompileTime,
+                          "a field of numbers or of fixed-size Eigen vectors");
+            for (int c = 0; c < T::SizeAtCompileTime && !field.empty(); ++c) {
+                gather(field.data()->data() + c, T::SizeAtCompileTime, order);
+            }
+        }
+        field.resize(order.size());
+    }
+
+    std::size_t capacityBytes() const { return words_.capacity() * sizeof(Word); }
+
+private:
+    using Word = std::uint64_t;
+
+    /// values[i * stride] = old values[order[i] * stride], for i < order.size().
+    template <class Number, class Index>
+    void gather(Number* values, std::ptrdiff_t stride, const std::vector<Index>& order) {
+        static_assert(sizeof(Number) <= sizeof(Word) && std::is_trivially_copyable_v<Number>);
+        words_.resize(std::max(words_.size(), order.size()));
+        Word* const buffer = words_.data();
         const auto n = static_cast<std::ptrdiff_t>(order.size());
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
-            std::memcpy(buffer + i * size, storage(field[order[i]]), size);
+            std::memcpy(buffer + i, values + static_cast<std::ptrdiff_t>(order[i]) * stride,
+                        sizeof(Number));
         }
-        field.resize(order.size());
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
-            std::memcpy(storage(field[i]), buffer + i * size, size);
+            std::memcpy(values + i * stride, buffer + i, sizeof(Number));
         }
     }
 
-    std::size_t capacityBytes() const {
-        return bytes_.capacity();
-    }
-
-private:
-    /// The bytes of a value: a number's own, a fixed-size Eigen vector's coefficients (Eigen's
-    /// matrices are not trivially copyable, their coefficients are).
-    template <class T>
-    static constexpr std::size_t bytesOf() {
-        if constexpr (std::is_trivially_copyable_v<T>) {
-            return sizeof(T);
-        } else {
-            using Scalar = typename T::Scalar;
-            static_assert(std::is_trivially_copyable_v<Scalar> && T::SizeAtCompileTime > 0,
-                          "a field of numbers or of fixed-size Eigen vectors");
-            return sizeof(Scalar) * T::SizeAtCompileTime;
-        }
-    }
-    template <class T>
-    static auto* storage(T& x) {
-        if constexpr (std::is_trivially_copyable_v<std::remove_const_t<T>>) {
-            return &x;
-        } else {
-            return x.data();
-        }
-    }
-
-    std::vector<std::byte> bytes_;
+    std::vector<Word> words_;
 };
 
 /// The `kind` array of the case format.
@@ -115,13 +110,15 @@ public:
 
     /// Permutes every field so that the new particle i is the old particle order[i], through
     /// `buffer` (which the caller's own per-particle arrays can share).
-    void reorder(const std::vector<std::size_t>& order, GatherBuffer& buffer) {
+    template <class Index>
+    void reorder(const std::vector<Index>& order, GatherBuffer& buffer) {
         if (order.size() != size()) {
             throw std::invalid_argument("ParticleSet::reorder: permutation of the wrong size");
         }
         gather(order, buffer);
     }
-    void reorder(const std::vector<std::size_t>& order) {
+    template <class Index>
+    void reorder(const std::vector<Index>& order) {
         GatherBuffer buffer;
         reorder(order, buffer);
     }
@@ -151,7 +148,8 @@ public:
     }
 
 private:
-    void gather(const std::vector<std::size_t>& order, GatherBuffer& buffer) {
+    template <class Index>
+    void gather(const std::vector<Index>& order, GatherBuffer& buffer) {
         forEachField([&](auto& field) { buffer.apply(field, order); });
     }
 

@@ -106,7 +106,8 @@ public:
                  const std::vector<Vec>& wallVelocity, double dt);
 
     /// Keeps the warm start with its particles after set.reorder(order).
-    void reorder(const std::vector<std::size_t>& order, particles::GatherBuffer& buffer) {
+    template <class Index>
+    void reorder(const std::vector<Index>& order, particles::GatherBuffer& buffer) {
         if (change_.size() == order.size()) {
             buffer.apply(change_, order);
         }

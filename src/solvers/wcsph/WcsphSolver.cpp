@@ -72,7 +72,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     densityRate_.assign(n, 0.0);
     viscousVelocity_.assign(n, Vec::Zero());
     pOverRho2_.assign(n, 0.0);
-    tensileR_.assign(n, 0.0);
+    tensileR_.assign(tensile_.enabled() ? n : 0, 0.0); // only read when the correction is on
     fluidCount_ = solvers::fluidCount(set_);
     startAcceleration(data);
     writeBanner(log, data);
@@ -369,7 +369,7 @@ void WcsphSolver<Dim, Kernel>::removeEscapedParticles() {
     const std::size_t n = set_.size();
     viscousVelocity_.resize(n, Vec::Zero());
     pOverRho2_.resize(n, 0.0);
-    tensileR_.resize(n, 0.0);
+    tensileR_.resize(tensile_.enabled() ? n : 0, 0.0);
     fluidCount_ = solvers::fluidCount(set_);
     if (functions_) {
         functions_->setRemovedMass(outflow_.totals().mass);
@@ -531,12 +531,15 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
     const solvers::StageTimer timer(stageTimes_.forces);
     // P / rho^2 and Monaghan's R_a (Eq. 3-17) once per particle, for the pair loop.
     const auto n = static_cast<std::ptrdiff_t>(set_.size());
+    const bool withTensile = tensile_.enabled();
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         const double P = set_.pressure[i] + eos_.backgroundPressure();
         const double rho = set_.density[i];
         pOverRho2_[i] = P / (rho * rho);
-        tensileR_[i] = tensile_.coefficient(P, rho);
+        if (withTensile) {
+            tensileR_[i] = tensile_.coefficient(P, rho);
+        }
     }
     const AccelerationInputs<Dim> in{set_,      search_, viscousVelocity_, pOverRho2_,
                                      tensileR_, eta2_,   pressureGradient_};
@@ -557,9 +560,9 @@ WcsphSolver<Dim, Kernel>::pairAcceleration(std::size_t a, std::size_t b) const {
     const AccelerationInputs<Dim> in{set_,      search_, viscousVelocity_, pOverRho2_,
                                      tensileR_, eta2_,   pressureGradient_};
     return models::withViscosity(viscosity_, [&](const auto& viscosity) {
-        const auto t =
-            wcsph::pairTerms(in, W_, viscosity, tensile_, tensile_.enabled(), set_.position[a],
-                             viscousVelocity_[a], set_.density[a], pOverRho2_[a], tensileR_[a], b);
+        const auto t = wcsph::pairTerms(in, W_, viscosity, tensile_, tensile_.enabled(),
+                                        set_.position[a], viscousVelocity_[a], set_.density[a],
+                                        pOverRho2_[a], tensile_.enabled() ? tensileR_[a] : 0.0, b);
         return typename postprocessing::Physics<Dim>::PairAcceleration{t.pressure, t.viscous};
     });
 }

@@ -132,7 +132,7 @@ private:
     std::vector<double> densityRate_;  ///< drho/dt of the last step (for output)
     std::vector<Vec> viscousVelocity_; ///< what the viscous terms see of each particle
     std::vector<double> pOverRho2_;    ///< P / rho^2, P absolute
-    std::vector<double> tensileR_;     ///< R_a (Eq. 3-17)
+    std::vector<double> tensileR_;     ///< R_a (Eq. 3-17), when the tensile correction is on
     particles::GatherBuffer gather_;   ///< through which the particles' arrays are put in order
     models::ShiftScratch<Dim> shiftScratch_;
     Snapshot good_;

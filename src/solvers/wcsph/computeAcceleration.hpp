@@ -29,7 +29,7 @@ struct AccelerationInputs {
     const particles::NeighbourSearch<Dim>& search;
     const std::vector<Vec>& viscousVelocity; ///< fluid: velocity; walls: no-slip velocity
     const std::vector<double>& pOverRho2;    ///< P / rho^2, P absolute [Pa m^6/kg^2]
-    const std::vector<double>& tensileR;     ///< R_a of Eq. 3-17
+    const std::vector<double>& tensileR;     ///< R_a of Eq. 3-17 (empty when the correction is off)
     double eta2;                             ///< [m^2]
     models::SymmetricPressureGradient pressureGradient; ///< Eq. 3-13 with its lattice scale
 };
@@ -86,7 +86,7 @@ double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
         const Vec va = set.velocity[a];
         const double rhoa = set.density[a];
         const double pa = in.pOverRho2[a];
-        const double Ra = in.tensileR[a];
+        const double Ra = withTensile ? in.tensileR[a] : 0.0;
         Vec acc = gravity;
         for (const auto b : in.search.neighbours(a)) {
             const auto t = pairTerms(in, W, viscosity, tensile, withTensile, xa, va, rhoa, pa, Ra,

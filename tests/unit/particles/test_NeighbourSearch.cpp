@@ -170,7 +170,7 @@ TEST(NeighbourSearch, CellOrderIsAPermutationSortedByCell) {
     NeighbourSearch<3> search(0.1);
     search.build(x);
     auto order = search.cellOrder();
-    std::vector<std::size_t> sorted = order;
+    std::vector<std::size_t> sorted(order.begin(), order.end());
     std::sort(sorted.begin(), sorted.end());
     for (std::size_t i = 0; i < sorted.size(); ++i) {
         ASSERT_EQ(sorted[i], i);
@@ -441,7 +441,7 @@ TEST(ParticleSet, ReorderAndKeepThroughOneGatherBuffer) {
         ASSERT_EQ(set.id[i], original.id[o]);
         ASSERT_EQ(extra[i], Eigen::Vector3d(o, o, -1.0 * o));
     }
-    EXPECT_EQ(buffer.capacityBytes(), n * sizeof(Eigen::Vector3d)); // the largest field's size
+    EXPECT_EQ(buffer.capacityBytes(), n * sizeof(double)); // one number per particle
     std::vector<std::size_t> inverse(n);
     for (std::size_t i = 0; i < n; ++i) {
         inverse[order[i]] = i;
@@ -456,4 +456,37 @@ TEST(ParticleSet, ReorderAndKeepThroughOneGatherBuffer) {
     ASSERT_TRUE(set.consistent());
     EXPECT_EQ(set.id, (std::vector<std::int64_t>{9990, 30, 5000}));
     EXPECT_EQ(set.density[1], 1003.0);
+}
+
+// Listed with kinds, fixed walls (kind 1) are not watched: they do not move. Fluid particles and
+// moving walls are, in single precision, far from the origin too (a cloud 1 km away, 1 m across:
+// a float of the coordinates themselves would be 6e-5 m off, of their offsets from the grid's
+// centre 4e-8 m), so that a move just under half the skin holds there and one just over does not.
+TEST(NeighbourSearch, TheSkinWatchesEveryParticleButFixedWalls) {
+    constexpr int D = 3;
+    const double radius = 0.1, skin = 0.02;
+    auto x = randomCloud<D>(1500, 1.0, 13);
+    for (auto& p : x) {
+        p += Vec<D>(1000.0, -1000.0, 500.0);
+    }
+    std::vector<std::int32_t> kind(x.size(), 0);
+    for (std::size_t i = 0; i < x.size(); i += 3) {
+        kind[i] = i % 2 ? 1 : 2; // fixed and moving walls among the fluid
+    }
+    NeighbourSearch<D> search(radius, std::nullopt, skin);
+    search.findNeighbours(x, kind);
+    ASSERT_TRUE(search.listsHold(x));
+    for (const std::size_t i : {std::size_t{3}, std::size_t{6}, std::size_t{7}}) {
+        // 3: fixed wall, 6: moving wall, 7: fluid
+        auto moved = x;
+        moved[i] += Vec<D>(0.0, 0.49 * skin, 0.0);
+        EXPECT_TRUE(search.listsHold(moved)) << i;
+        moved[i] = x[i] + Vec<D>(0.0, 0.51 * skin, 0.0);
+        EXPECT_EQ(search.listsHold(moved), kind[i] == 1) << i;
+    }
+    // Without kinds every particle is watched.
+    search.findNeighbours(x);
+    auto moved = x;
+    moved[3] += Vec<D>(0.51 * skin, 0.0, 0.0);
+    EXPECT_FALSE(search.listsHold(moved));
 }
