@@ -491,6 +491,9 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions,
             "NeighbourSearch: more than 2^32 neighbour entries in one thread's block");
     }
     entries_ = entries;
+    for (std::size_t t = 1; t < blocks_.size(); ++t) {
+        blocks_[t].base = blocks_[t - 1].base + blocks_[t - 1].count;
+    }
     ++listings_;
     listedCount_ = n;
     if (skin_ > 0.0) {

@@ -112,7 +112,19 @@ public:
     }
     /// Total number of (i, j) entries: each pair counts twice.
     std::size_t entryCount() const { return entries_; }
+    /// Where the list of particle i starts in all the lists one after the other (0 to
+    /// entryCount()): a caller keeps one value per entry in an array of entryCount(), in the
+    /// lists' order.
+    std::size_t listOffset(std::size_t i) const {
+        std::size_t t = 0;
+        while (i >= blocks_[t].last) {
+            ++t;
+        }
+        return blocks_[t].base + start_[i];
+    }
 
+    /// Whether any direction is periodic (else separation() is r_i - r_j).
+    bool anyPeriodic() const { return anyPeriodic_; }
     /// r_i - r_j, across periodic boundaries by the minimum image.
     Vec separation(const Vec& ri, const Vec& rj) const {
         Vec d = ri - rj;
@@ -168,6 +180,7 @@ private:
         std::size_t last = 0;
         const Index* entries = nullptr;
         std::size_t count = 0;
+        std::size_t base = 0; ///< the entries of the blocks before this one
     };
 
     double radius_; ///< the search radius plus the skin

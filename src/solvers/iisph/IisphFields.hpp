@@ -14,8 +14,10 @@ namespace sluice::iisph {
 template <int Dim>
 struct IisphFields {
     using Vec = Eigen::Matrix<double, Dim, 1>;
-    std::vector<Vec> nonPressureAcceleration; ///< gravity + viscosity [m/s^2]
-    std::vector<Vec> advectedVelocity;        ///< v* = v + dt a_np [m/s]
+    /// The fluid's a_np (gravity + viscosity) [m/s^2] from computeNonPressureAcceleration, made
+    /// v* = v + dt a_np [m/s] in place by predictAdvection (one array for both: a_np is not
+    /// needed after it).
+    std::vector<Vec> advectedVelocity;
     std::vector<double> advectedDensity;      ///< rho*, the density v* alone gives [kg/m^3]
     std::vector<double> aii;                  ///< diagonal of the pressure system [kg/(Pa m^3)]
     std::vector<Vec> pressureAcceleration;    ///< a^p of the current pressures [m/s^2]
@@ -24,7 +26,6 @@ struct IisphFields {
     models::SymmetricPressureGradient pressureGradient; ///< Eq. 3-13 with its lattice scale
 
     void resize(std::size_t n) {
-        nonPressureAcceleration.assign(n, Vec::Zero());
         advectedVelocity.assign(n, Vec::Zero());
         advectedDensity.assign(n, 0.0);
         aii.assign(n, 0.0);

@@ -341,7 +341,7 @@ void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
     static const models::ViscosityModel none = models::NoViscosity{};
     models::withViscosity(implicitViscosity_ ? none : viscosity_, [&](const auto& viscosity) {
         iisph::nonPressureAcceleration(set_, search_, pairKernels_, walls_, viscosity, gravity_,
-                                       viscousVelocity_, fields_.nonPressureAcceleration);
+                                       viscousVelocity_, fields_.advectedVelocity);
     });
 }
 

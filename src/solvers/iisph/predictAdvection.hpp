@@ -48,8 +48,9 @@ void predictAdvection(const particles::ParticleSet<Dim>& set,
     const double dt2 = dt * dt;
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
+        // advectedVelocity holds a_np on entry (IisphFields.hpp)
         f.advectedVelocity[i] = set.kindOf(i) == particles::Kind::fluid
-                                    ? Vec(set.velocity[i] + dt * f.nonPressureAcceleration[i])
+                                    ? Vec(set.velocity[i] + dt * f.advectedVelocity[i])
                                     : set.velocity[i];
     }
 #pragma omp parallel for schedule(static)

@@ -68,13 +68,13 @@ public:
         const double scale = dt * dt * rho0 / sigma;
         // The weights of L, w_ib = scale m_b 8 / (rho_i + rho_b)^2 r . grad W / (r^2 + eta^2),
         // once for the step, in the order of the pair kernels; and L's diagonal.
-        weights_.resize(k.gradient.size());
+        weights_.resize(k.value.size());
         diagonal_.assign(set.size(), 0.0);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             const auto list = search.neighbours(i);
             const auto gradients = k.gradients(i);
-            double* w = weights_.data() + k.gradientStart[i];
+            double* w = weights_.data() + search.listOffset(i);
             double sum = 0.0;
             for (std::size_t j = 0; j < list.size(); ++j) {
                 const auto b = list[j];
@@ -102,7 +102,7 @@ public:
 #pragma omp parallel for schedule(static)
                 for (std::ptrdiff_t i = 0; i < n; ++i) {
                     const auto list = search.neighbours(i);
-                    const double* w = weights_.data() + k.gradientStart[i];
+                    const double* w = weights_.data() + search.listOffset(i);
                     double sum = 0.0;
                     for (std::size_t j = 0; j < list.size(); ++j) {
                         sum += w[j] * (p[i] - p[list[j]]);
