@@ -33,6 +33,18 @@ status=$?
 check "runApplication returns the application's status" '[ "$status" = 3 ]'
 check "getApplication reads the solver" 'mkdir -p system && echo "solver: iisph" > system/sphDict && [ "$(getApplication)" = iisphSolver ]'
 
+# OpenMP's waiting (etc/config.sh/openmp): 300 spins from etc/bashrc and etc/RunFunctions,
+# unless the user chose GOMP_SPINCOUNT or OMP_WAIT_POLICY.
+spinsAfter() { # spinsAfter <file> [VAR=value]: GOMP_SPINCOUNT after sourcing <file>
+    local file="$1"; shift
+    env -u GOMP_SPINCOUNT -u OMP_WAIT_POLICY "$@" bash -c '. "$0"; echo "${GOMP_SPINCOUNT:-unset}"' "$src/etc/$file"
+}
+for file in bashrc RunFunctions; do
+    check "etc/$file sets GOMP_SPINCOUNT=300" '[ "$(spinsAfter $file)" = 300 ]'
+    check "etc/$file keeps the user's GOMP_SPINCOUNT" '[ "$(spinsAfter $file GOMP_SPINCOUNT=5000)" = 5000 ]'
+    check "etc/$file sets none under OMP_WAIT_POLICY" '[ "$(spinsAfter $file OMP_WAIT_POLICY=passive)" = unset ]'
+done
+
 mkdir -p 0 0.05 0.1 1e-05 .0.2.tmp-123 constant system postProcessing/probes
 touch 0/particles.vtp 0.05/particles.vtp case.pvd constant/fluidProperties
 cleanCase
