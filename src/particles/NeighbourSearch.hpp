@@ -10,11 +10,11 @@
 // that come within the radius of the particle (a third fewer candidates). findNeighbours() then
 // stores, for every particle i, the indices j != i with |r_i - r_j| < radius (minimum image
 // across periodic directions). Each thread keeps the lists of one block of particles in its own
-// buffer, one after the other, and each particle holds where its list starts (4 bytes). The
-// first listing counts the pairs before it stores them, so that the buffers hold what the lists
-// need and 5 % more; they only grow (by a quarter when they must), so a step with as many
-// particles and pairs as the last allocates nothing. After adoptCellOrder() the scan reads the
-// caller's positions, which are then in cell order, instead of a sorted copy of them.
+// buffer, one after the other, and each particle holds where its list starts (4 bytes). A
+// buffer too small for its block (always at the first listing) counts the block's pairs and is
+// made anew of that size and 5 % more, never grown with the old one alive; a step with as many
+// particles and pairs as the last allocates nothing. Particles in cell order (after
+// adoptCellOrder()) are scanned in place, others through a sorted copy of their positions.
 //
 // Periodic directions need a period of at least 3 search radii (so that a particle meets at most
 // one image of another, and the cell stencil holds distinct cells).
@@ -102,11 +102,7 @@ public:
     /// Neighbours j of particle i (j != i, distance < radius + skin), after findNeighbours();
     /// valid until the next findNeighbours().
     std::span<const Index> neighbours(std::size_t i) const {
-        std::size_t t = 0;
-        while (i >= blocks_[t].last) {
-            ++t;
-        }
-        const Block& b = blocks_[t];
+        const Block& b = blockOf(i);
         const std::size_t end = i + 1 < b.last ? start_[i + 1] : b.count;
         return {b.entries + start_[i], end - start_[i]};
     }
@@ -115,13 +111,7 @@ public:
     /// Where the list of particle i starts in all the lists one after the other (0 to
     /// entryCount()): a caller keeps one value per entry in an array of entryCount(), in the
     /// lists' order.
-    std::size_t listOffset(std::size_t i) const {
-        std::size_t t = 0;
-        while (i >= blocks_[t].last) {
-            ++t;
-        }
-        return blocks_[t].base + start_[i];
-    }
+    std::size_t listOffset(std::size_t i) const { return blockOf(i).base + start_[i]; }
 
     /// Whether any direction is periodic (else separation() is r_i - r_j).
     bool anyPeriodic() const { return anyPeriodic_; }
@@ -149,8 +139,6 @@ public:
     /// The listing radius: the search radius plus the skin.
     double radius() const { return radius_; }
     std::size_t cellCount() const { return cellStart_.empty() ? 0 : cellStart_.size() - 1; }
-    /// Whether the particles are in cell order (adoptCellOrder() since the last build()).
-    bool inCellOrder() const { return inCellOrder_; }
     /// Bytes held by the search structures (capacity, not size).
     std::size_t memoryBytes() const;
 
@@ -182,6 +170,15 @@ private:
         std::size_t count = 0;
         std::size_t base = 0; ///< the entries of the blocks before this one
     };
+
+    /// The block that holds particle i's list (a few blocks: one per thread).
+    const Block& blockOf(std::size_t i) const {
+        std::size_t t = 0;
+        while (i >= blocks_[t].last) {
+            ++t;
+        }
+        return blocks_[t];
+    }
 
     double radius_; ///< the search radius plus the skin
     double radius2_;

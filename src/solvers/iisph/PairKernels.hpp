@@ -9,10 +9,12 @@
 //   wall particle w:   W_wf (its list holds only fluid neighbours)  (weights(w))
 //
 // A gradient is formed where it is used from F(r_ib) and r_ib = x_i - x_b, which the positions
-// give again (the same operations as when F was evaluated, so the same bits): 8 bytes per pair
-// are read instead of 24, which the sweeps, held by the memory's bandwidth, gain from, and the
-// cache is a third of the size. The positions must not move between computePairKernels and the
-// last use.
+// give again (the same operations as when F was evaluated, so the same bits). The cache is a
+// third of a gradient cache's size (IISPH on the 200 k benchmark scene: 445 instead of 1 152
+// bytes per particle), at a cost in speed: the sweeps gather the neighbours' positions where
+// they streamed gradients, 19.6 instead of 16.8 ms per pressure iteration there on 2 threads
+// (bench/README.md, "Memory per particle"). The positions must not move between
+// computePairKernels and the last use.
 
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"

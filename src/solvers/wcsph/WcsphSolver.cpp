@@ -385,6 +385,14 @@ void WcsphSolver<Dim, Kernel>::removeEscapedParticles() {
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::putInCellOrder() {
     const solvers::StageTimer timer(stageTimes_.neighbours);
+    reorderByCell();
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::reorderByCell() {
+    // The particles and every array that follows them (the acceleration a leapfrog step starts
+    // from, the density rate for output, the implicit solve's warm start), then the cell list of
+    // the new order without binning the particles again.
     search_.build(set_.position);
     const auto& order = search_.cellOrder();
     set_.reorder(order, gather_);
@@ -475,17 +483,8 @@ void WcsphSolver<Dim, Kernel>::updateNeighbours() {
         return;
     }
     wroteState_ = false;
-    // Keep the particles in cell order, then list the neighbours (the cell list follows the
-    // reorder instead of binning the particles a second time).
-    search_.build(set_.position);
-    const auto& order = search_.cellOrder();
-    set_.reorder(order, gather_);
-    gather_.apply(acceleration_, order);
-    gather_.apply(densityRate_, order); // for output only
-    if (implicitViscosity_) {
-        implicitViscosity_->reorder(order, gather_);
-    }
-    search_.adoptCellOrder();
+    // Keep the particles in cell order, then list the neighbours.
+    reorderByCell();
     search_.listNeighbours(set_.position, set_.kind);
 }
 
@@ -562,7 +561,7 @@ WcsphSolver<Dim, Kernel>::pairAcceleration(std::size_t a, std::size_t b) const {
     return models::withViscosity(viscosity_, [&](const auto& viscosity) {
         const auto t = wcsph::pairTerms(in, W_, viscosity, tensile_, tensile_.enabled(),
                                         set_.position[a], viscousVelocity_[a], set_.density[a],
-                                        pOverRho2_[a], tensile_.enabled() ? tensileR_[a] : 0.0, b);
+                                        pOverRho2_[a], in.tensileOf(a), b);
         return typename postprocessing::Physics<Dim>::PairAcceleration{t.pressure, t.viscous};
     });
 }

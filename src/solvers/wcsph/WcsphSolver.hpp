@@ -107,6 +107,7 @@ private:
     // integrator arkode
     void advanceArkode(double dt, double newTime);
     void putInCellOrder();
+    void reorderByCell(); ///< putInCellOrder() without its timer
     void stageRates(double t, integration::ParticleState<Dim>& y,
                     integration::ParticleState<Dim>& rates);
     double physicalStableStep() const;

@@ -32,6 +32,9 @@ struct AccelerationInputs {
     const std::vector<double>& tensileR;     ///< R_a of Eq. 3-17 (empty when the correction is off)
     double eta2;                             ///< [m^2]
     models::SymmetricPressureGradient pressureGradient; ///< Eq. 3-13 with its lattice scale
+
+    /// R_a, 0 when the tensile correction is off.
+    double tensileOf(std::size_t a) const { return tensileR.empty() ? 0.0 : tensileR[a]; }
 };
 
 /// The two parts of neighbour b's term in dv_a/dt, and its viscous rate.
@@ -86,7 +89,7 @@ double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
         const Vec va = set.velocity[a];
         const double rhoa = set.density[a];
         const double pa = in.pOverRho2[a];
-        const double Ra = withTensile ? in.tensileR[a] : 0.0;
+        const double Ra = in.tensileOf(a);
         Vec acc = gravity;
         for (const auto b : in.search.neighbours(a)) {
             const auto t = pairTerms(in, W, viscosity, tensile, withTensile, xa, va, rhoa, pa, Ra,
