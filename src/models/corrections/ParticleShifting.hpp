@@ -2,7 +2,9 @@
 #pragma once
 // The particle-shifting catalogue, for particleShifting.model: each model reads its own keys of
 // `particleShifting:`, and a solver holds the one chosen as a ShiftingModel. Adding a model is
-// its file plus one entry in ShiftingCatalogue.
+// its file plus one entry in ShiftingCatalogue. A model has: name; keys(); fromDict();
+// coefficient(); shift() (its own pair loop), and the pieces of it that let a solver's pair loop
+// at the same positions form its sums instead: Sums<Dim>, prepare(), addPair(), finish(), move().
 //
 // Example specification (system/sphDict):
 //   particleShifting:
@@ -21,6 +23,22 @@ struct NoShifting {
     static std::vector<std::string> keys() { return {}; }
     static NoShifting fromDict(const core::Dictionary&) { return {}; }
     double coefficient() const { return 0.0; }
+    template <int Dim>
+    struct Sums {};
+    template <int Dim, class Kernel>
+    void prepare(const particles::ParticleSet<Dim>&, const Kernel&, double,
+                 ShiftScratch<Dim>&) const {}
+    template <int Dim, class Kernel>
+    void addPair(Sums<Dim>&, const Kernel&, const Eigen::Matrix<double, Dim, 1>&, double,
+                 const Eigen::Matrix<double, Dim, 1>&, const ShiftScratch<Dim>&,
+                 std::size_t) const {}
+    template <int Dim>
+    void finish(const Sums<Dim>&, std::size_t, ShiftScratch<Dim>&) const {}
+    template <int Dim>
+    SunParticleShifting::Result move(particles::ParticleSet<Dim>&, double, double, double,
+                                     const ShiftScratch<Dim>&) const {
+        return {};
+    }
     template <int Dim, class Kernel>
     SunParticleShifting::Result shift(particles::ParticleSet<Dim>&,
                                       const particles::NeighbourSearch<Dim>&, const Kernel&, double,

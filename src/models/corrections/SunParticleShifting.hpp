@@ -46,18 +46,44 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 namespace sluice::models {
 
-/// The arrays a shift works in: the shifts, and V_b = m_b / rho_b of every particle (formed once
-/// per shift, not once per pair).
+/// Where a fluid particle stands for the shift: inside the fluid (shifted), near the surface
+/// (shifted along it), or on it (not shifted).
+enum class ShiftPlace : std::uint8_t { inside, nearSurface, surface };
+
+/// The arrays a shift works in: V_b = m_b / rho_b of every particle (formed once per shift, not
+/// once per pair), each particle's shift before its scale C Ma (2h)^2 and cap (zero for walls and
+/// surface particles), and where the particle stands.
 template <int Dim>
 struct ShiftScratch {
     std::vector<Eigen::Matrix<double, Dim, 1>> shift;
     std::vector<double> volume;
+    std::vector<ShiftPlace> place;
+    double inverseKernelAtDx = 1.0; ///< 1 / W(dx)
 };
+
+/// The smallest eigenvalue of the symmetric matrix M in closed form: in 2D
+/// (m00 + m11) / 2 - sqrt(((m00 - m11) / 2)^2 + m01^2), in 3D Eigen's computeDirect (the roots
+/// of the characteristic cubic). A tenth of the iterative solver's cost per particle in 2D. Not
+/// inlined: called once per particle at the end of a pair loop, its code would otherwise crowd
+/// the loop's pair terms out of the compiler's inlining budget.
+template <int Dim>
+[[gnu::noinline]] double smallestEigenvalue(const Eigen::Matrix<double, Dim, Dim>& M) {
+    if constexpr (Dim == 2) {
+        const double mean = 0.5 * (M(0, 0) + M(1, 1));
+        const double half = 0.5 * (M(0, 0) - M(1, 1));
+        return mean - std::sqrt(half * half + M(0, 1) * M(0, 1));
+    } else {
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, Dim, Dim>> solver;
+        solver.computeDirect(M, Eigen::EigenvaluesOnly);
+        return solver.eigenvalues().minCoeff();
+    }
+}
 
 class SunParticleShifting {
 public:
@@ -106,28 +132,82 @@ public:
         long nearSurface = 0;
     };
 
-    /// Moves the fluid particles of `set` by dr (Eq. above). The neighbour lists of `search`
-    /// must be those of the current positions; Mach number U_max / c0 (WCSPH) or
-    /// U_max dt / (2h) (IISPH).
+    /// The three sums of particle a: the shift's (without its scale), the colour gradient
+    /// -sum_b V_b grad_a W_ab and L_a.
+    template <int Dim>
+    struct Sums {
+        Eigen::Matrix<double, Dim, 1> shift = Eigen::Matrix<double, Dim, 1>::Zero();
+        Eigen::Matrix<double, Dim, 1> colourGradient = Eigen::Matrix<double, Dim, 1>::Zero();
+        Eigen::Matrix<double, Dim, Dim> L =
+            Eigen::Matrix<double, Dim, Dim>::Zero(); ///< upper triangle
+    };
+
+    /// V_b of every particle and W(dx), before the pair sums; the shifts start at zero.
     template <int Dim, class Kernel>
-    Result shift(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
-                 const Kernel& W, double dx, double mach, ShiftScratch<Dim>& scratch) const {
-        using Vec = Eigen::Matrix<double, Dim, 1>;
-        using Mat = Eigen::Matrix<double, Dim, Dim>;
+    void prepare(const particles::ParticleSet<Dim>& set, const Kernel& W, double dx,
+                 ShiftScratch<Dim>& scratch) const {
         const auto n = static_cast<std::ptrdiff_t>(set.size());
-        auto& shift = scratch.shift;
-        auto& V = scratch.volume;
-        shift.assign(set.size(), Vec::Zero());
-        V.resize(set.size());
+        scratch.shift.resize(set.size());
+        scratch.volume.resize(set.size());
+        scratch.place.resize(set.size());
+        scratch.inverseKernelAtDx = 1.0 / W.W(dx);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t b = 0; b < n; ++b) {
-            V[b] = set.mass[b] / set.density[b];
+            scratch.volume[b] = set.mass[b] / set.density[b];
+            scratch.shift[b].setZero();
+            scratch.place[b] = ShiftPlace::surface;
         }
+    }
+
+    /// Neighbour b's terms in particle a's sums, from r_ab = x_a - x_b, its length r and
+    /// grad_a W_ab (what a pair loop of the solver has formed already).
+    template <int Dim, class Kernel>
+    void addPair(Sums<Dim>& s, const Kernel& W, const Eigen::Matrix<double, Dim, 1>& rab, double r,
+                 const Eigen::Matrix<double, Dim, 1>& gradW, const ShiftScratch<Dim>& scratch,
+                 std::size_t b) const {
+        const double ratio = W.W(r) * scratch.inverseKernelAtDx;
+        const Eigen::Matrix<double, Dim, 1> VbGradW = scratch.volume[b] * gradW;
+        s.shift += (1.0 + 0.2 * ratio * ratio * ratio * ratio) * VbGradW;
+        s.colourGradient += VbGradW;
+        // L is symmetric (grad_a W_ab is along r_ab): its upper triangle only.
+        for (int i = 0; i < Dim; ++i) {
+            for (int j = i; j < Dim; ++j) {
+                s.L(i, j) -= VbGradW(i) * rab(j);
+            }
+        }
+    }
+
+    /// Fluid particle a's shift before its scale, from its sums: none on the surface, the
+    /// component along the surface near it.
+    template <int Dim>
+    void finish(const Sums<Dim>& s, std::size_t a, ShiftScratch<Dim>& scratch) const {
+        const double lambda = smallestEigenvalue<Dim>(s.L.template selfadjointView<Eigen::Upper>());
+        if (lambda < settings_.surfaceThreshold) {
+            scratch.shift[a].setZero();
+            scratch.place[a] = ShiftPlace::surface;
+            return;
+        }
+        auto dr = s.shift;
+        scratch.place[a] = ShiftPlace::inside;
+        if (lambda < settings_.nearSurfaceThreshold && s.colourGradient.norm() > 0.0) {
+            // grad C points into the fluid; remove the shift's component along it.
+            const auto normal = s.colourGradient.normalized().eval();
+            dr -= dr.dot(normal) * normal;
+            scratch.place[a] = ShiftPlace::nearSurface;
+        }
+        scratch.shift[a] = dr;
+    }
+
+    /// Moves the fluid particles by the shifts that finish() left, scaled by
+    /// -min(C Ma, largestStableMach) (2h)^2 and capped at 0.1 dx; Mach number U_max / c0
+    /// (WCSPH) or U_max dt / (2h) (IISPH).
+    template <int Dim>
+    Result move(particles::ParticleSet<Dim>& set, double h, double dx, double mach,
+                const ShiftScratch<Dim>& scratch) const {
+        const auto n = static_cast<std::ptrdiff_t>(set.size());
         const double factor =
-            -std::min(settings_.coefficient * mach, largestStableMach) * 4.0 * W.h() * W.h();
-        const double Wdx = W.W(dx);
+            -std::min(settings_.coefficient * mach, largestStableMach) * 4.0 * h * h;
         const double cap = 0.1 * dx;
-        Result r;
         double largest = 0.0;
         long surface = 0, near = 0;
 #pragma omp parallel for schedule(static) reduction(max : largest) reduction(+ : surface, near)
@@ -135,48 +215,42 @@ public:
             if (set.kindOf(a) != particles::Kind::fluid) {
                 continue;
             }
-            Vec sum = Vec::Zero();
-            Vec colourGradient = Vec::Zero();
-            Mat L = Mat::Zero();
-            for (const auto b : search.neighbours(a)) {
-                const Vec rab = search.separation(set.position[a], set.position[b]);
-                const double rr = rab.norm();
-                const Vec gradW = W.F(rr) * rab;
-                const double Vb = V[b];
-                const double ratio = W.W(rr) / Wdx;
-                sum += (1.0 + 0.2 * ratio * ratio * ratio * ratio) * Vb * gradW;
-                colourGradient += Vb * gradW;
-                L -= Vb * gradW * rab.transpose();
-            }
-            const double lambda = Eigen::SelfAdjointEigenSolver<Mat>(0.5 * (L + L.transpose()))
-                                      .eigenvalues()
-                                      .minCoeff();
-            Vec dr = factor * sum;
-            if (lambda < settings_.surfaceThreshold) {
-                ++surface;
-                continue;
-            }
-            if (lambda < settings_.nearSurfaceThreshold && colourGradient.norm() > 0.0) {
-                // grad C points into the fluid; remove the shift's component along it.
-                const Vec normal = colourGradient.normalized();
-                dr -= dr.dot(normal) * normal;
-                ++near;
-            }
+            surface += scratch.place[a] == ShiftPlace::surface;
+            near += scratch.place[a] == ShiftPlace::nearSurface;
+            auto dr = (factor * scratch.shift[a]).eval();
             const double length = dr.norm();
             if (length > cap) {
                 dr *= cap / length;
             }
-            shift[a] = dr;
+            set.position[a] += dr;
             largest = std::max(largest, std::min(length, cap));
         }
+        return {largest, surface, near};
+    }
+
+    /// Moves the fluid particles of `set` by dr (Eq. above) in a pair loop of its own (a solver
+    /// whose pair loop at these positions has the sums calls prepare, addPair, finish and move
+    /// itself). The neighbour lists of `search` must be those of the current positions.
+    template <int Dim, class Kernel>
+    Result shift(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
+                 const Kernel& W, double dx, double mach, ShiftScratch<Dim>& scratch) const {
+        using Vec = Eigen::Matrix<double, Dim, 1>;
+        prepare(set, W, dx, scratch);
+        const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t a = 0; a < n; ++a) {
-            set.position[a] += shift[a];
+            if (set.kindOf(a) != particles::Kind::fluid) {
+                continue;
+            }
+            Sums<Dim> s;
+            for (const auto b : search.neighbours(a)) {
+                const Vec rab = search.separation(set.position[a], set.position[b]);
+                const double r = rab.norm();
+                addPair(s, W, rab, r, (W.F(r) * rab).eval(), scratch, static_cast<std::size_t>(b));
+            }
+            finish(s, static_cast<std::size_t>(a), scratch);
         }
-        r.largestShift = largest;
-        r.surface = surface;
-        r.nearSurface = near;
-        return r;
+        return move(set, W.h(), dx, mach, scratch);
     }
 
 private:

@@ -436,9 +436,11 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::shiftParticles() {
     const solvers::StageTimer timer(stageTimes_.integration);
     const double maxSpeed = solvers::fluidReport(set_, eos_.restDensity()).maxSpeed;
+    // The shifts of the sums computeAcceleration formed at these positions (no particle has
+    // moved since).
     std::visit(
         [&](const auto& s) {
-            s.shift(set_, search_, W_, dx_, maxSpeed / eos_.soundSpeed(), shiftScratch_);
+            s.move(set_, W_.h(), dx_, maxSpeed / eos_.soundSpeed(), shiftScratch_);
         },
         shifting_);
 }
@@ -542,13 +544,17 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
     }
     const AccelerationInputs<Dim> in{set_,      search_, viscousVelocity_, pOverRho2_,
                                      tensileR_, eta2_,   pressureGradient_};
-    // Implicit viscosity is not part of the acceleration: solveViscosity applies it.
+    // Implicit viscosity is not part of the acceleration: solveViscosity applies it. The pair
+    // loop forms the particle shift's sums too (shiftParticles moves by them after the step).
     static const models::ViscosityModel none = models::NoViscosity{};
-    maxViscousRate_ =
-        models::withViscosity(implicitViscosity_ ? none : viscosity_, [&](const auto& viscosity) {
-            return wcsph::computeAcceleration<Dim, Kernel>(in, W_, viscosity, tensile_, gravity_,
-                                                           acceleration_);
-        });
+    std::visit([&](const auto& shifting) { shifting.prepare(set_, W_, dx_, shiftScratch_); },
+               shifting_);
+    maxViscousRate_ = std::visit(
+        [&](const auto& viscosity, const auto& shifting) {
+            return wcsph::computeAcceleration<Dim, Kernel>(in, W_, viscosity, tensile_, shifting,
+                                                           shiftScratch_, gravity_, acceleration_);
+        },
+        implicitViscosity_ ? none : viscosity_, shifting_);
 }
 
 template <int Dim, class Kernel>

@@ -11,6 +11,7 @@
 // here; each particle writes only its own acceleration: no atomics. Returns the largest viscous
 // rate max |v_ab . r_ab| / (r_ab^2 + eta^2) over fluid pairs [1/s] for the time step.
 
+#include "models/corrections/ParticleShifting.hpp"
 #include "models/pressure/MonaghanTensileCorrection.hpp"
 #include "models/pressure/SymmetricPressureGradient.hpp"
 #include "particles/NeighbourSearch.hpp"
@@ -37,6 +38,27 @@ struct AccelerationInputs {
     double tensileOf(std::size_t a) const { return tensileR.empty() ? 0.0 : tensileR[a]; }
 };
 
+/// r_ab = x_a - x_b, its length and grad_a W_ab: what every term of a pair needs.
+template <int Dim>
+struct PairGeometry {
+    Eigen::Matrix<double, Dim, 1> rab;
+    double r2;
+    double r;
+    Eigen::Matrix<double, Dim, 1> gradW;
+};
+
+template <int Dim, class Kernel>
+inline PairGeometry<Dim> pairGeometry(const particles::NeighbourSearch<Dim>& search,
+                                      const Kernel& W, const Eigen::Matrix<double, Dim, 1>& xa,
+                                      const Eigen::Matrix<double, Dim, 1>& xb) {
+    PairGeometry<Dim> g;
+    g.rab = search.separation(xa, xb);
+    g.r2 = g.rab.squaredNorm();
+    g.r = std::sqrt(g.r2);
+    g.gradW = W.F(g.r) * g.rab;
+    return g;
+}
+
 /// The two parts of neighbour b's term in dv_a/dt, and its viscous rate.
 template <int Dim>
 struct PairTerms {
@@ -45,8 +67,25 @@ struct PairTerms {
     double rate;                            ///< |v_ab . r_ab| / (r_ab^2 + eta^2) [1/s]
 };
 
-/// Neighbour b's term in dv_a/dt, for fluid particle a at xa with viscous velocity va, density
-/// rhoa, P_a / rho_a^2 = pa and R_a = Ra: what computeAcceleration sums over b, and what the
+/// Neighbour b's term in dv_a/dt, for fluid particle a with viscous velocity va, density rhoa,
+/// P_a / rho_a^2 = pa and R_a = Ra, at the pair's geometry g.
+template <int Dim, class Kernel, class Viscosity>
+inline PairTerms<Dim> pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W,
+                                const Viscosity& viscosity,
+                                const models::MonaghanTensileCorrection& tensile, bool withTensile,
+                                const PairGeometry<Dim>& g, const Eigen::Matrix<double, Dim, 1>& va,
+                                double rhoa, double pa, double Ra, std::size_t b) {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    const auto& set = in.set;
+    const double mb = set.mass[b];
+    const double tension = withTensile ? tensile.pairTerm(Ra, in.tensileR[b], W.W(g.r)) : 0.0;
+    const Vec vab = va - in.viscousVelocity[b];
+    return {in.pressureGradient.pair(mb, pa, in.pOverRho2[b], tension, g.gradW),
+            viscosity.pair(mb, rhoa, set.density[b], g.rab, g.r2, vab, g.gradW),
+            std::abs(vab.dot(g.rab)) / (g.r2 + in.eta2)};
+}
+
+/// The same for fluid particle a at xa: what computeAcceleration sums over b, and what the
 /// forces function object sums over a wall's particles.
 template <int Dim, class Kernel, class Viscosity>
 PairTerms<Dim>
@@ -54,24 +93,18 @@ pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& v
           const models::MonaghanTensileCorrection& tensile, bool withTensile,
           const Eigen::Matrix<double, Dim, 1>& xa, const Eigen::Matrix<double, Dim, 1>& va,
           double rhoa, double pa, double Ra, std::size_t b) {
-    using Vec = Eigen::Matrix<double, Dim, 1>;
-    const auto& set = in.set;
-    const Vec rab = in.search.separation(xa, set.position[b]);
-    const double r2 = rab.squaredNorm();
-    const double r = std::sqrt(r2);
-    const Vec gradW = W.F(r) * rab;
-    const double mb = set.mass[b];
-    const double tension = withTensile ? tensile.pairTerm(Ra, in.tensileR[b], W.W(r)) : 0.0;
-    const Vec vab = va - in.viscousVelocity[b];
-    return {in.pressureGradient.pair(mb, pa, in.pOverRho2[b], tension, gradW),
-            viscosity.pair(mb, rhoa, set.density[b], rab, r2, vab, gradW),
-            std::abs(vab.dot(rab)) / (r2 + in.eta2)};
+    return pairTerms(in, W, viscosity, tensile, withTensile,
+                     pairGeometry(in.search, W, xa, in.set.position[b]), va, rhoa, pa, Ra, b);
 }
 
-template <int Dim, class Kernel, class Viscosity>
+/// dv_a/dt of every fluid particle, and with them the particle-shifting model's sums at these
+/// positions (its finish() per particle; models::NoShifting's are empty), so that a shift after
+/// the step needs no pair loop of its own.
+template <int Dim, class Kernel, class Viscosity, class Shifting>
 double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
                            const Viscosity& viscosity,
                            const models::MonaghanTensileCorrection& tensile,
+                           const Shifting& shifting, models::ShiftScratch<Dim>& shiftScratch,
                            const Eigen::Matrix<double, Dim, 1>& gravity,
                            std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
@@ -91,14 +124,19 @@ double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
         const double pa = in.pOverRho2[a];
         const double Ra = in.tensileOf(a);
         Vec acc = gravity;
+        typename Shifting::template Sums<Dim> shiftSums;
         for (const auto b : in.search.neighbours(a)) {
-            const auto t = pairTerms(in, W, viscosity, tensile, withTensile, xa, va, rhoa, pa, Ra,
-                                     static_cast<std::size_t>(b));
+            const auto nb = static_cast<std::size_t>(b);
+            const auto g = pairGeometry(in.search, W, xa, set.position[nb]);
+            const auto t =
+                pairTerms(in, W, viscosity, tensile, withTensile, g, va, rhoa, pa, Ra, nb);
             acc += t.pressure;
             acc += t.viscous;
             maxRate = std::max(maxRate, t.rate);
+            shifting.addPair(shiftSums, W, g.rab, g.r, g.gradW, shiftScratch, nb);
         }
         acceleration[a] = acc;
+        shifting.finish(shiftSums, static_cast<std::size_t>(a), shiftScratch);
     }
     return maxRate;
 }

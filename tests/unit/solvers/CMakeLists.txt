@@ -1,2 +1,3 @@
 # SPDX-License-Identifier: Apache-2.0
-sluice_unit_test(solvers test_ImplicitViscosity.cpp test_Outflow.cpp test_RunLoop.cpp)
+sluice_unit_test(solvers test_ImplicitViscosity.cpp test_Outflow.cpp test_RunLoop.cpp
+                 test_ShiftInTheForceLoop.cpp)
