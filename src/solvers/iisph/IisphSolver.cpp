@@ -338,11 +338,18 @@ void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
     const solvers::StageTimer timer(stageTimes_.advection);
     // Implicit viscosity is not a force of this stage: solveViscosity applies it. The walls'
     // no-slip velocity is formed here either way.
+    // The pair loop forms the particle shift's sums too (shiftParticles moves by them before the
+    // drift: no particle moves until then, and the density stays the one of computeDensity).
     static const models::ViscosityModel none = models::NoViscosity{};
-    models::withViscosity(implicitViscosity_ ? none : viscosity_, [&](const auto& viscosity) {
-        iisph::nonPressureAcceleration(set_, search_, pairKernels_, walls_, viscosity, gravity_,
-                                       viscousVelocity_, fields_.advectedVelocity);
-    });
+    std::visit([&](const auto& shifting) { shifting.prepare(set_, W_, dx_, shiftScratch_); },
+               shifting_);
+    std::visit(
+        [&](const auto& viscosity, const auto& shifting) {
+            iisph::nonPressureAcceleration(set_, search_, pairKernels_, walls_, W_, viscosity,
+                                           shifting, shiftScratch_, gravity_, viscousVelocity_,
+                                           fields_.advectedVelocity);
+        },
+        implicitViscosity_ ? none : viscosity_, shifting_);
 }
 
 template <int Dim, class Kernel>
@@ -398,9 +405,10 @@ void IisphSolver<Dim, Kernel>::shiftParticles(double dt) {
     const solvers::StageTimer timer(stageTimes_.integration);
     // No sound speed: the shift's Mach number is the step's reach, U_max dt / (2h).
     const double maxSpeed = solvers::fluidReport(set_, rho0_).maxSpeed;
+    // The shifts of the sums computeNonPressureAcceleration formed at these positions.
     std::visit(
         [&](const auto& s) {
-            s.shift(set_, search_, W_, dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
+            s.move(set_, W_.h(), dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
         },
         shifting_);
 }

@@ -12,18 +12,24 @@
 // (WallExtrapolation).
 
 #include "models/boundary/AdamiWall.hpp"
+#include "models/corrections/ParticleShifting.hpp"
 #include "solvers/iisph/PairKernels.hpp"
 #include "solvers/iisph/extrapolateWallPressure.hpp"
 
+#include <cmath>
 #include <vector>
 
 namespace sluice::iisph {
 
-template <int Dim, class Viscosity>
+/// a_np of every fluid particle, and with it the particle-shifting model's sums at these
+/// positions (its finish() per particle; models::NoShifting's are empty), so that the shift
+/// before the drift needs no pair loop of its own.
+template <int Dim, class Kernel, class Viscosity, class Shifting>
 void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
                              const particles::NeighbourSearch<Dim>& search,
                              const PairKernels<Dim>& k, const WallExtrapolation& walls,
-                             const Viscosity& viscosity,
+                             const Kernel& W, const Viscosity& viscosity, const Shifting& shifting,
+                             models::ShiftScratch<Dim>& shiftScratch,
                              const Eigen::Matrix<double, Dim, 1>& gravity,
                              std::vector<Eigen::Matrix<double, Dim, 1>>& viscousVelocity,
                              std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
@@ -53,13 +59,19 @@ void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
         const auto gradients = k.gradients(i);
         const double rhoi = set.density[i];
         Vec a = gravity;
+        typename Shifting::template Sums<Dim> shiftSums;
         for (std::size_t j = 0; j < list.size(); ++j) {
             const auto b = list[j];
             const Vec rib = search.separation(set.position[i], set.position[b]);
-            a += viscosity.pair(set.mass[b], rhoi, set.density[b], rib, rib.squaredNorm(),
-                                Vec(set.velocity[i] - viscousVelocity[b]), gradients[j]);
+            const double r2 = rib.squaredNorm();
+            const Vec gradW = gradients[j];
+            a += viscosity.pair(set.mass[b], rhoi, set.density[b], rib, r2,
+                                Vec(set.velocity[i] - viscousVelocity[b]), gradW);
+            shifting.addPair(shiftSums, W, rib, std::sqrt(r2), gradW, shiftScratch,
+                             static_cast<std::size_t>(b));
         }
         acceleration[i] = a;
+        shifting.finish(shiftSums, static_cast<std::size_t>(i), shiftScratch);
     }
 }
 

@@ -10,6 +10,7 @@
 #include "kernels/WendlandC2.hpp"
 #include "models/corrections/ParticleShifting.hpp"
 #include "models/viscosity/NoViscosity.hpp"
+#include "solvers/iisph/nonPressureAcceleration.hpp"
 #include "solvers/wcsph/computeAcceleration.hpp"
 
 #include <gtest/gtest.h>
@@ -50,29 +51,24 @@ particles::PeriodicDomain<2> periodicInX() {
     return d;
 }
 
-} // namespace
+const kernels::WendlandC2<2> W(1.3 * dx);
+const models::SunParticleShifting shifting({1.0, 0.55, 0.9});
+constexpr double mach = 0.01;
 
-TEST(ShiftInTheForceLoop, MovesEveryParticleAsTheShiftsOwnPairLoop) {
-    const kernels::WendlandC2<2> W(1.3 * dx);
-    const models::SunParticleShifting shifting({1.0, 0.55, 0.9});
-    const double mach = 0.01;
+/// The shift of waterOnAFloor() by the model's own pair loop, then by `formSums` (a solver's
+/// loop calling prepare, addPair and finish) and move(): both must move every particle alike.
+template <class FormSums>
+void expectTheSameShift(FormSums formSums) {
     auto own = waterOnAFloor();
     auto fused = own;
     particles::NeighbourSearch<2> search(W.supportRadius(), periodicInX());
     search.findNeighbours(own.position, own.kind);
-
     models::ShiftScratch<2> ownScratch;
     const auto expected = shifting.shift(own, search, W, dx, mach, ownScratch);
 
     models::ShiftScratch<2> scratch;
     shifting.prepare(fused, W, dx, scratch);
-    const std::vector<double> pOverRho2(fused.size(), 1e-3);
-    const wcsph::AccelerationInputs<2> in{
-        fused, search, fused.velocity, pOverRho2, {}, 1e-6, models::SymmetricPressureGradient{}};
-    std::vector<Eigen::Vector2d> acceleration(fused.size());
-    const models::MonaghanTensileCorrection noTension(4.0, 0.0, 0.0, W.W(dx));
-    wcsph::computeAcceleration<2>(in, W, models::NoViscosity{}, noTension, shifting, scratch,
-                                  Eigen::Vector2d(0.0, -9.81), acceleration);
+    formSums(fused, search, scratch);
     const auto result = shifting.move(fused, W.h(), dx, mach, scratch);
 
     std::printf("%ld surface and %ld near-surface particles of %zu; largest shift %.3e dx\n",
@@ -91,6 +87,37 @@ TEST(ShiftInTheForceLoop, MovesEveryParticleAsTheShiftsOwnPairLoop) {
     // A billionth of the largest shift: far above the positions' rounding (1e-17 m here), far
     // below what a term missing from either loop would change.
     EXPECT_LT(largestDifference, 1e-9 * expected.largestShift);
+}
+
+} // namespace
+
+TEST(ShiftInTheForceLoop, WcsphAccelerationLoopMovesEveryParticleAsTheShiftsOwnLoop) {
+    expectTheSameShift([](const particles::ParticleSet<2>& set,
+                          const particles::NeighbourSearch<2>& search,
+                          models::ShiftScratch<2>& scratch) {
+        const std::vector<double> pOverRho2(set.size(), 1e-3);
+        const wcsph::AccelerationInputs<2> in{
+            set, search, set.velocity, pOverRho2, {}, 1e-6, models::SymmetricPressureGradient{}};
+        std::vector<Eigen::Vector2d> acceleration(set.size());
+        const models::MonaghanTensileCorrection noTension(4.0, 0.0, 0.0, W.W(dx));
+        wcsph::computeAcceleration<2>(in, W, models::NoViscosity{}, noTension, shifting, scratch,
+                                      Eigen::Vector2d(0.0, -9.81), acceleration);
+    });
+}
+
+TEST(ShiftInTheForceLoop, IisphNonPressureLoopMovesEveryParticleAsTheShiftsOwnLoop) {
+    expectTheSameShift([](const particles::ParticleSet<2>& set,
+                          const particles::NeighbourSearch<2>& search,
+                          models::ShiftScratch<2>& scratch) {
+        iisph::PairKernels<2> kernels;
+        iisph::computePairKernels(set, search, W, kernels);
+        iisph::WallExtrapolation walls;
+        walls.sumW.assign(set.size(), 1.0);
+        std::vector<Eigen::Vector2d> viscousVelocity(set.size()), acceleration(set.size());
+        iisph::nonPressureAcceleration(set, search, kernels, walls, W, models::NoViscosity{},
+                                       shifting, scratch, Eigen::Vector2d(0.0, -9.81),
+                                       viscousVelocity, acceleration);
+    });
 }
 
 TEST(ShiftInTheForceLoop, ClosedFormEigenvalueAgreesWithTheIterativeSolver) {
