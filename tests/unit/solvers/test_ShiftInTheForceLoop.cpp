@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: Apache-2.0
 // WCSPH forms Sun et al.'s shift sums in its acceleration loop
-// (solvers/wcsph/computeAcceleration.hpp with models/corrections/SunParticleShifting.hpp's addPair
-// and finish) instead of a pair loop of the shift's own. Both must move every particle the same
-// way: a jittered block of water on three rows of wall particles, with a free surface on top, so
-// that inside, near-surface and surface particles, and wall neighbours, all occur. Also: the
-// closed-form smallest eigenvalue the shift classifies particles by agrees with Eigen's iterative
-// solver.
+// (solvers/wcsph/computeAcceleration.hpp) and IISPH in its non-pressure loop
+// (solvers/iisph/nonPressureAcceleration.hpp), with models/corrections/SunParticleShifting.hpp's
+// addPair and finish, instead of a pair loop of the shift's own. Each must move every particle as
+// that loop does: a jittered block of water on three rows of wall particles, with a free surface
+// on top, so that inside, near-surface and surface particles, and wall neighbours, all occur.
+// Also: the closed-form smallest eigenvalue the shift classifies particles by agrees with Eigen's
+// iterative solver.
 
 #include "kernels/WendlandC2.hpp"
 #include "models/corrections/ParticleShifting.hpp"
