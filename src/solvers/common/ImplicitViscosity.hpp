@@ -100,10 +100,57 @@ public:
     /// One implicit viscous step of size dt: the fluid's set.velocity goes from v* to v^{n+1}.
     /// wallVelocity: with WallVelocity::fixed the velocity the viscous terms see of each wall
     /// particle; with mirrored it is not read (the walls' own set.velocity is mirrored).
+    /// prepareRows, the rows in a pair loop of this class's own, then solveRows.
     template <class Kernel, class Viscosity>
     Result solve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
                  const Kernel& W, const Viscosity& model, WallVelocity walls,
                  const std::vector<Vec>& wallVelocity, double dt);
+
+    // A solver whose pair loop runs at the positions and densities of the solve forms the fluid
+    // rows there instead (ImplicitRows below): prepareRows before that loop, beginRow, addPair
+    // and finishRow in it, and solveRows after the velocity is v*. wallVelocity must live until
+    // the rows are formed.
+
+    /// The rows' offsets and, with mirrored walls, the walls' mirror weights W_wf / sum_f W_wf.
+    template <class Kernel>
+    void prepareRows(const particles::ParticleSet<Dim>& set,
+                     const particles::NeighbourSearch<Dim>& search, const Kernel& W,
+                     WallVelocity walls, const std::vector<Vec>& wallVelocity);
+
+    /// A fluid row being formed: its entries c_ab, in list order, and its sums
+    /// sum_b block(c_ab, r_ab) and sum_w apply(c_aw, r_aw, constant part of v_w).
+    struct RowSums {
+        Mat block = Mat::Zero();
+        Vec wallTerm = Vec::Zero();
+        double* entry = nullptr;
+    };
+    RowSums beginRow(std::size_t a) {
+        return {Mat::Zero(), Vec::Zero(), entry_.data() + start_[a]};
+    }
+    /// Neighbour b's entry of fluid particle a's row (density rhoa), from r_ab, r_ab^2 and F(r_ab).
+    template <class Viscosity>
+    void addPair(RowSums& row, const Viscosity& model, const particles::ParticleSet<Dim>& set,
+                 double rhoa, const Vec& rab, double r2, double F, std::size_t b) const {
+        const double c = model.coefficient(set.mass[b], rhoa, set.density[b], r2, F);
+        *row.entry++ = c;
+        row.block += Viscosity::template block<Mat>(c, rab);
+        if (set.kindOf(b) != particles::Kind::fluid) {
+            // The constant part of the wall's velocity: 2 u_w mirrored, or all of it.
+            const Vec constant = mirrored_ ? Vec(2.0 * set.velocity[b]) : (*wallVelocity_)[b];
+            row.wallTerm += Viscosity::apply(c, rab, constant);
+        }
+    }
+    /// Keeps row a's sums for solveRows (in inverseBlock_ and rhs_, which solveRows forms from
+    /// them).
+    void finishRow(const RowSums& row, std::size_t a) {
+        inverseBlock_[a] = row.block;
+        rhs_[a] = row.wallTerm;
+    }
+    /// The step of size dt with the rows formed: set.velocity holds v*.
+    template <class Viscosity>
+    Result solveRows(particles::ParticleSet<Dim>& set,
+                     const particles::NeighbourSearch<Dim>& search, const Viscosity& model,
+                     WallVelocity walls, double dt);
 
     /// Keeps the warm start with its particles after set.reorder(order).
     template <class Index>
@@ -172,7 +219,51 @@ private:
     std::vector<Vec> change_;        ///< (v^{n+1} - v*) / dt of the last step [m/s^2]
     std::vector<Vec> scratch_;
     std::function<void(const Vec*, Vec*)> operator_; ///< z = M (I - dt L) v, this solve's
+    bool mirrored_ = false;                          ///< the walls of prepareRows
+    const std::vector<Vec>* wallVelocity_ = nullptr; ///< the fixed walls' velocity of prepareRows
 };
+
+template <int Dim>
+template <class Kernel>
+void ImplicitViscosity<Dim>::prepareRows(const particles::ParticleSet<Dim>& set,
+                                         const particles::NeighbourSearch<Dim>& search,
+                                         const Kernel& W, WallVelocity walls,
+                                         const std::vector<Vec>& wallVelocity) {
+    const std::size_t n = set.size();
+    mirrored_ = walls == WallVelocity::mirrored;
+    wallVelocity_ = &wallVelocity;
+    ensureSize(n);
+    // Offsets of the rows' entries: every fluid row, and the wall rows when mirrored.
+    start_.resize(n + 1);
+    start_[0] = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const bool listed = mirrored_ || set.kindOf(i) == particles::Kind::fluid;
+        start_[i + 1] = start_[i] + (listed ? search.neighbours(i).size() : 0);
+    }
+    entry_.resize(start_[n]);
+    if (!mirrored_) {
+        return;
+    }
+    // The walls' mirror weights W_wf / sum_f W_wf.
+    const auto m = static_cast<std::ptrdiff_t>(n);
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t w = 0; w < m; ++w) {
+        if (set.kindOf(w) == particles::Kind::fluid) {
+            continue;
+        }
+        const auto list = search.neighbours(w);
+        double sum = 0.0;
+        for (std::size_t j = 0; j < list.size(); ++j) {
+            const double Wwf =
+                W.W(search.separation(set.position[w], set.position[list[j]]).norm());
+            entry_[start_[w] + j] = Wwf;
+            sum += Wwf;
+        }
+        for (std::size_t j = 0; j < list.size() && sum > 0.0; ++j) {
+            entry_[start_[w] + j] /= sum; // sum 0: the listed fluid is all in the skin
+        }
+    }
+}
 
 template <int Dim>
 template <class Kernel, class Viscosity>
@@ -181,44 +272,42 @@ ImplicitViscosity<Dim>::solve(particles::ParticleSet<Dim>& set,
                               const particles::NeighbourSearch<Dim>& search, const Kernel& W,
                               const Viscosity& model, WallVelocity walls,
                               const std::vector<Vec>& wallVelocity, double dt) {
+    prepareRows(set, search, W, walls, wallVelocity);
+    const auto m = static_cast<std::ptrdiff_t>(set.size());
+#pragma omp parallel for schedule(static)
+    for (std::ptrdiff_t a = 0; a < m; ++a) {
+        if (set.kindOf(a) != particles::Kind::fluid) {
+            continue;
+        }
+        const Vec xa = set.position[a];
+        auto row = beginRow(static_cast<std::size_t>(a));
+        for (const auto b : search.neighbours(a)) {
+            const Vec rab = search.separation(xa, set.position[b]);
+            const double r2 = rab.squaredNorm();
+            addPair(row, model, set, set.density[a], rab, r2, W.F(std::sqrt(r2)),
+                    static_cast<std::size_t>(b));
+        }
+        finishRow(row, static_cast<std::size_t>(a));
+    }
+    return solveRows(set, search, model, walls, dt);
+}
+
+template <int Dim>
+template <class Viscosity>
+typename ImplicitViscosity<Dim>::Result
+ImplicitViscosity<Dim>::solveRows(particles::ParticleSet<Dim>& set,
+                                  const particles::NeighbourSearch<Dim>& search,
+                                  const Viscosity& /*model*/, WallVelocity walls, double dt) {
     const std::size_t n = set.size();
     const bool mirrored = walls == WallVelocity::mirrored;
-    ensureSize(n);
     if (change_.size() != n) {
         change_.assign(n, Vec::Zero());
     }
     wallLinear_.assign(n, Vec::Zero());
-    // Offsets of the rows' entries: every fluid row, and the wall rows when mirrored.
-    start_.resize(n + 1);
-    start_[0] = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-        const bool listed = mirrored || set.kindOf(i) == particles::Kind::fluid;
-        start_[i + 1] = start_[i] + (listed ? search.neighbours(i).size() : 0);
-    }
-    entry_.resize(start_[n]);
+    scratch_.resize(n);
     const auto m = static_cast<std::ptrdiff_t>(n);
     const auto isFluid = [&](std::size_t i) { return set.kindOf(i) == particles::Kind::fluid; };
-    // The walls' mirror weights W_wf / sum_f W_wf.
-    if (mirrored) {
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t w = 0; w < m; ++w) {
-            if (isFluid(w)) {
-                continue;
-            }
-            const auto list = search.neighbours(w);
-            double sum = 0.0;
-            for (std::size_t j = 0; j < list.size(); ++j) {
-                const double Wwf =
-                    W.W(search.separation(set.position[w], set.position[list[j]]).norm());
-                entry_[start_[w] + j] = Wwf;
-                sum += Wwf;
-            }
-            for (std::size_t j = 0; j < list.size() && sum > 0.0; ++j) {
-                entry_[start_[w] + j] /= sum; // sum 0: the listed fluid is all in the skin
-            }
-        }
-    }
-    // The pair coefficients, the right-hand side, the preconditioner blocks and the warm start.
+    // The right-hand side, the preconditioner blocks, v* (to form the change) and the warm start.
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < m; ++a) {
         const double ma = set.mass[a];
@@ -228,26 +317,10 @@ ImplicitViscosity<Dim>::solve(particles::ParticleSet<Dim>& set,
             inverseBlock_[a] = Mat::Identity() / ma;
             continue;
         }
-        const Vec xa = set.position[a];
-        const double rhoa = set.density[a];
-        Vec wallTerm = Vec::Zero();
-        Mat block = Mat::Identity();
-        std::size_t e = start_[a];
-        for (const auto b : search.neighbours(a)) {
-            const Vec rab = search.separation(xa, set.position[b]);
-            const double r2 = rab.squaredNorm();
-            const double c =
-                model.coefficient(set.mass[b], rhoa, set.density[b], r2, W.F(std::sqrt(r2)));
-            entry_[e++] = c;
-            block -= dt * Viscosity::template block<Mat>(c, rab);
-            if (!isFluid(b)) {
-                // The constant part of the wall's velocity: 2 u_w mirrored, or all of it.
-                const Vec constant = mirrored ? Vec(2.0 * set.velocity[b]) : wallVelocity[b];
-                wallTerm += Viscosity::apply(c, rab, constant);
-            }
-        }
-        rhs_[a] = ma * (set.velocity[a] - dt * wallTerm);
-        inverseBlock_[a] = block.inverse() / ma;
+        // finishRow left sum_b block(c_ab, r_ab) and the wall term here.
+        rhs_[a] = ma * (set.velocity[a] - dt * rhs_[a]);
+        inverseBlock_[a] = (Mat::Identity() - dt * inverseBlock_[a]).inverse() / ma;
+        scratch_[a] = set.velocity[a];
         set.velocity[a] += dt * change_[a]; // warm start
     }
     operator_ = [&, dt, mirrored](const Vec* v, Vec* z) {
@@ -285,12 +358,6 @@ ImplicitViscosity<Dim>::solve(particles::ParticleSet<Dim>& set,
             z[a] = ma * (va - dt * Lv);
         }
     };
-    // v* (the warm start taken off again), to form the change.
-    scratch_.resize(n);
-#pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t a = 0; a < m; ++a) {
-        scratch_[a] = set.velocity[a] - dt * change_[a];
-    }
     const Result result = runKrylov(set, walls);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < m; ++a) {
@@ -298,6 +365,33 @@ ImplicitViscosity<Dim>::solve(particles::ParticleSet<Dim>& set,
     }
     return result;
 }
+
+/// The pair-loop side of an implicit viscous step with the case's model (ImplicitViscosity's
+/// beginRow, addPair, finishRow), for a solver's loop over the fluid particles' neighbours at
+/// the step's positions.
+template <int Dim, class Viscosity>
+struct ImplicitRows {
+    using Vec = Eigen::Matrix<double, Dim, 1>;
+    using Sums = typename ImplicitViscosity<Dim>::RowSums;
+    ImplicitViscosity<Dim>& implicit;
+    const Viscosity& model;
+    const particles::ParticleSet<Dim>& set;
+
+    Sums begin(std::size_t a) const { return implicit.beginRow(a); }
+    void addPair(Sums& row, double rhoa, const Vec& rab, double r2, double F, std::size_t b) const {
+        implicit.addPair(row, model, set, rhoa, rab, r2, F, b);
+    }
+    void finish(const Sums& row, std::size_t a) const { implicit.finishRow(row, a); }
+};
+
+/// No implicit viscous step: no rows to form.
+struct NoImplicitRows {
+    struct Sums {};
+    Sums begin(std::size_t) const { return {}; }
+    template <class Vec>
+    void addPair(Sums&, double, const Vec&, double, double, std::size_t) const {}
+    void finish(const Sums&, std::size_t) const {}
+};
 
 /// A warning in the step's report when the implicit viscous solve stopped unconverged.
 template <class Result, class Report>
@@ -324,6 +418,25 @@ solveImplicitly(ImplicitViscosity<Dim>& implicit, const models::ViscosityModel& 
             using Model = std::decay_t<decltype(viscosity)>;
             if constexpr (Model::linear) {
                 return implicit.solve(set, search, W, viscosity, walls, wallVelocity, dt);
+            } else {
+                throw std::logic_error(std::string("viscosity model ") + Model::name +
+                                       " cannot be solved implicitly");
+            }
+        });
+}
+
+/// The implicit viscous step with the case's model, its rows formed by a solver's pair loop
+/// (ImplicitRows).
+template <int Dim>
+typename ImplicitViscosity<Dim>::Result
+solveFormedRows(ImplicitViscosity<Dim>& implicit, const models::ViscosityModel& model,
+                particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
+                typename ImplicitViscosity<Dim>::WallVelocity walls, double dt) {
+    return models::withViscosity(
+        model, [&](const auto& viscosity) -> typename ImplicitViscosity<Dim>::Result {
+            using Model = std::decay_t<decltype(viscosity)>;
+            if constexpr (Model::linear) {
+                return implicit.solveRows(set, search, viscosity, walls, dt);
             } else {
                 throw std::logic_error(std::string("viscosity model ") + Model::name +
                                        " cannot be solved implicitly");

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <type_traits>
 
 namespace sluice::iisph {
 
@@ -336,20 +337,35 @@ void IisphSolver<Dim, Kernel>::computeDensity() {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
     const solvers::StageTimer timer(stageTimes_.advection);
-    // Implicit viscosity is not a force of this stage: solveViscosity applies it. The walls'
-    // no-slip velocity is formed here either way.
-    // The pair loop forms the particle shift's sums too (shiftParticles moves by them before the
-    // drift: no particle moves until then, and the density stays the one of computeDensity).
-    static const models::ViscosityModel none = models::NoViscosity{};
+    // Implicit viscosity is not a force of this stage: solveViscosity applies it, with the rows
+    // this pair loop forms. The walls' no-slip velocity is formed here either way. The loop forms
+    // the particle shift's sums too (shiftParticles moves by them). No particle moves until the
+    // drift, and the density stays the one of computeDensity.
+    using Walls = typename solvers::ImplicitViscosity<Dim>::WallVelocity;
     std::visit([&](const auto& shifting) { shifting.prepare(set_, W_, dx_, shiftScratch_); },
                shifting_);
+    if (implicitViscosity_) {
+        implicitViscosity_->prepareRows(set_, search_, W_, Walls::mirrored, viscousVelocity_);
+    }
     std::visit(
         [&](const auto& viscosity, const auto& shifting) {
+            using Model = std::decay_t<decltype(viscosity)>;
+            // (A model that is not linear is never implicit: createViscosity refuses it.)
+            if constexpr (Model::linear && !std::is_same_v<Model, models::NoViscosity>) {
+                if (implicitViscosity_) {
+                    const solvers::ImplicitRows<Dim, Model> rows{*implicitViscosity_, viscosity,
+                                                                 set_};
+                    iisph::nonPressureAcceleration(
+                        set_, search_, pairKernels_, walls_, W_, models::NoViscosity{}, shifting,
+                        shiftScratch_, rows, gravity_, viscousVelocity_, fields_.advectedVelocity);
+                    return;
+                }
+            }
             iisph::nonPressureAcceleration(set_, search_, pairKernels_, walls_, W_, viscosity,
-                                           shifting, shiftScratch_, gravity_, viscousVelocity_,
-                                           fields_.advectedVelocity);
+                                           shifting, shiftScratch_, solvers::NoImplicitRows{},
+                                           gravity_, viscousVelocity_, fields_.advectedVelocity);
         },
-        implicitViscosity_ ? none : viscosity_, shifting_);
+        viscosity_, shifting_);
 }
 
 template <int Dim, class Kernel>
@@ -437,10 +453,11 @@ IisphSolver<Dim, Kernel>::pairAcceleration(std::size_t i, std::size_t b) const {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::solveViscosity(double dt) {
     const solvers::StageTimer timer(stageTimes_.viscosity);
-    // Eq. 3-22 after the pressure update; the Adami walls mirror the solution inside the solve.
-    lastViscousSolve_ = solvers::solveImplicitly(
-        *implicitViscosity_, viscosity_, set_, search_, W_,
-        solvers::ImplicitViscosity<Dim>::WallVelocity::mirrored, viscousVelocity_, dt);
+    // Eq. 3-22 after the pressure update, with the rows computeNonPressureAcceleration formed;
+    // the Adami walls mirror the solution inside the solve.
+    lastViscousSolve_ =
+        solvers::solveFormedRows(*implicitViscosity_, viscosity_, set_, search_,
+                                 solvers::ImplicitViscosity<Dim>::WallVelocity::mirrored, dt);
 }
 
 template <int Dim, class Kernel>

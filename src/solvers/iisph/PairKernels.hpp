@@ -46,6 +46,8 @@ public:
         const Vec& xb = x_[list_[j]];
         return F_[j] * (periodic_ ? search_.separation(xi_, xb) : Vec(xi_ - xb));
     }
+    /// F(r_ib) of the j-th neighbour, grad W_ib = F(r_ib) r_ib.
+    double F(std::size_t j) const { return F_[j]; }
     std::size_t size() const { return list_.size(); }
 
 private:

@@ -13,6 +13,7 @@
 
 #include "models/boundary/AdamiWall.hpp"
 #include "models/corrections/ParticleShifting.hpp"
+#include "solvers/common/ImplicitViscosity.hpp"
 #include "solvers/iisph/PairKernels.hpp"
 #include "solvers/iisph/extrapolateWallPressure.hpp"
 
@@ -21,15 +22,17 @@
 
 namespace sluice::iisph {
 
-/// a_np of every fluid particle, and with it the particle-shifting model's sums at these
-/// positions (its finish() per particle; models::NoShifting's are empty), so that the shift
-/// before the drift needs no pair loop of its own.
-template <int Dim, class Kernel, class Viscosity, class Shifting>
+/// a_np of every fluid particle, and with it, at these positions and densities, the
+/// particle-shifting model's sums (its finish() per particle; models::NoShifting's are empty) and
+/// the rows of an implicit viscous step (solvers::ImplicitRows; NoImplicitRows: none), so that
+/// neither the shift nor the viscous solve before the drift needs a pair loop of its own.
+template <int Dim, class Kernel, class Viscosity, class Shifting, class ImplicitRows>
 void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
                              const particles::NeighbourSearch<Dim>& search,
                              const PairKernels<Dim>& k, const WallExtrapolation& walls,
                              const Kernel& W, const Viscosity& viscosity, const Shifting& shifting,
                              models::ShiftScratch<Dim>& shiftScratch,
+                             const ImplicitRows& implicitRows,
                              const Eigen::Matrix<double, Dim, 1>& gravity,
                              std::vector<Eigen::Matrix<double, Dim, 1>>& viscousVelocity,
                              std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
@@ -60,6 +63,7 @@ void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
         const double rhoi = set.density[i];
         Vec a = gravity;
         typename Shifting::template Sums<Dim> shiftSums;
+        auto row = implicitRows.begin(static_cast<std::size_t>(i));
         for (std::size_t j = 0; j < list.size(); ++j) {
             const auto b = list[j];
             const Vec rib = search.separation(set.position[i], set.position[b]);
@@ -69,9 +73,11 @@ void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
                                 Vec(set.velocity[i] - viscousVelocity[b]), gradW);
             shifting.addPair(shiftSums, W, rib, std::sqrt(r2), gradW, shiftScratch,
                              static_cast<std::size_t>(b));
+            implicitRows.addPair(row, rhoi, rib, r2, gradients.F(j), static_cast<std::size_t>(b));
         }
         acceleration[i] = a;
         shifting.finish(shiftSums, static_cast<std::size_t>(i), shiftScratch);
+        implicitRows.finish(row, static_cast<std::size_t>(i));
     }
 }
 

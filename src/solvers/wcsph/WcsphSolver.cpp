@@ -15,6 +15,7 @@
 #include "solvers/wcsph/computeDensityRate.hpp"
 
 #include <chrono>
+#include <type_traits>
 #include <cstdio>
 #include <ostream>
 
@@ -544,17 +545,41 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
     }
     const AccelerationInputs<Dim> in{set_,      search_, viscousVelocity_, pOverRho2_,
                                      tensileR_, eta2_,   pressureGradient_};
-    // Implicit viscosity is not part of the acceleration: solveViscosity applies it. The pair
-    // loop forms the particle shift's sums too (shiftParticles moves by them after the step).
-    static const models::ViscosityModel none = models::NoViscosity{};
+    // The pair loop forms the particle shift's sums too (shiftParticles moves by them after the
+    // step), and implicit viscosity's rows: it is not part of the acceleration, solveViscosity
+    // applies it after the kick, at these positions.
     std::visit([&](const auto& shifting) { shifting.prepare(set_, W_, dx_, shiftScratch_); },
                shifting_);
+    if (implicitViscosity_) {
+        implicitViscosity_->prepareRows(set_, search_, W_, viscousWalls(), viscousVelocity_);
+    }
     maxViscousRate_ = std::visit(
         [&](const auto& viscosity, const auto& shifting) {
+            using Model = std::decay_t<decltype(viscosity)>;
+            // (A model that is not linear is never implicit: createViscosity refuses it.)
+            if constexpr (Model::linear && !std::is_same_v<Model, models::NoViscosity>) {
+                if (implicitViscosity_) {
+                    const solvers::ImplicitRows<Dim, Model> rows{*implicitViscosity_, viscosity,
+                                                                 set_};
+                    return wcsph::computeAcceleration<Dim, Kernel>(
+                        in, W_, models::NoViscosity{}, tensile_, shifting, shiftScratch_, rows,
+                        gravity_, acceleration_);
+                }
+            }
             return wcsph::computeAcceleration<Dim, Kernel>(in, W_, viscosity, tensile_, shifting,
-                                                           shiftScratch_, gravity_, acceleration_);
+                                                           shiftScratch_, solvers::NoImplicitRows{},
+                                                           gravity_, acceleration_);
         },
-        implicitViscosity_ ? none : viscosity_, shifting_);
+        viscosity_, shifting_);
+}
+
+template <int Dim, class Kernel>
+typename solvers::ImplicitViscosity<Dim>::WallVelocity
+WcsphSolver<Dim, Kernel>::viscousWalls() const {
+    // Adami walls mirror the solution inside the solve; dynamic walls enter with the velocity
+    // updateWalls gave them (their own).
+    using Walls = typename solvers::ImplicitViscosity<Dim>::WallVelocity;
+    return mirroredWalls_ ? Walls::mirrored : Walls::fixed;
 }
 
 template <int Dim, class Kernel>
@@ -575,12 +600,10 @@ WcsphSolver<Dim, Kernel>::pairAcceleration(std::size_t a, std::size_t b) const {
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::solveViscosity(double dt) {
     const solvers::StageTimer timer(stageTimes_.viscosity);
-    // Eq. 3-22. Adami walls mirror the solution inside the solve; dynamic walls enter with the
-    // velocity updateWalls gave them (their own).
-    using Walls = typename solvers::ImplicitViscosity<Dim>::WallVelocity;
-    const Walls walls = mirroredWalls_ ? Walls::mirrored : Walls::fixed;
-    lastViscousSolve_ = solvers::solveImplicitly(*implicitViscosity_, viscosity_, set_, search_, W_,
-                                                 walls, viscousVelocity_, dt);
+    // Eq. 3-22, with the rows computeAcceleration formed at these positions (no particle has
+    // moved since).
+    lastViscousSolve_ = solvers::solveFormedRows(*implicitViscosity_, viscosity_, set_, search_,
+                                                 viscousWalls(), dt);
 }
 
 template <int Dim, class Kernel>

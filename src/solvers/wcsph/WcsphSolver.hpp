@@ -100,6 +100,8 @@ private:
     void updateWalls(double t, double dt);
     void computeAcceleration();
     void solveViscosity(double dt);
+    /// How the walls enter the implicit viscous step.
+    typename solvers::ImplicitViscosity<Dim>::WallVelocity viscousWalls() const;
     void removeEscapedParticles(); ///< those that left the allowed region (Outflow.hpp)
     /// Neighbour b's term in dv_a/dt as the last computeAcceleration had it (forces).
     typename postprocessing::Physics<Dim>::PairAcceleration pairAcceleration(std::size_t a,

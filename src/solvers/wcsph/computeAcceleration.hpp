@@ -16,6 +16,7 @@
 #include "models/pressure/SymmetricPressureGradient.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
+#include "solvers/common/ImplicitViscosity.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -44,6 +45,7 @@ struct PairGeometry {
     Eigen::Matrix<double, Dim, 1> rab;
     double r2;
     double r;
+    double F; ///< F(r), grad_a W_ab = F r_ab
     Eigen::Matrix<double, Dim, 1> gradW;
 };
 
@@ -55,7 +57,8 @@ inline PairGeometry<Dim> pairGeometry(const particles::NeighbourSearch<Dim>& sea
     g.rab = search.separation(xa, xb);
     g.r2 = g.rab.squaredNorm();
     g.r = std::sqrt(g.r2);
-    g.gradW = W.F(g.r) * g.rab;
+    g.F = W.F(g.r);
+    g.gradW = g.F * g.rab;
     return g;
 }
 
@@ -97,16 +100,17 @@ pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& v
                      pairGeometry(in.search, W, xa, in.set.position[b]), va, rhoa, pa, Ra, b);
 }
 
-/// dv_a/dt of every fluid particle, and with them the particle-shifting model's sums at these
-/// positions (its finish() per particle; models::NoShifting's are empty), so that a shift after
-/// the step needs no pair loop of its own.
-template <int Dim, class Kernel, class Viscosity, class Shifting>
-double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
-                           const Viscosity& viscosity,
-                           const models::MonaghanTensileCorrection& tensile,
-                           const Shifting& shifting, models::ShiftScratch<Dim>& shiftScratch,
-                           const Eigen::Matrix<double, Dim, 1>& gravity,
-                           std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
+/// dv_a/dt of every fluid particle, and with them, at these positions and densities, the
+/// particle-shifting model's sums (its finish() per particle; models::NoShifting's are empty)
+/// and the rows of an implicit viscous step (solvers::ImplicitRows; NoImplicitRows: none), so
+/// that neither the shift nor the viscous solve after the kick needs a pair loop of its own.
+template <int Dim, class Kernel, class Viscosity, class Shifting, class ImplicitRows>
+double
+computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& viscosity,
+                    const models::MonaghanTensileCorrection& tensile, const Shifting& shifting,
+                    models::ShiftScratch<Dim>& shiftScratch, const ImplicitRows& implicitRows,
+                    const Eigen::Matrix<double, Dim, 1>& gravity,
+                    std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto& set = in.set;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
@@ -125,6 +129,7 @@ double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
         const double Ra = in.tensileOf(a);
         Vec acc = gravity;
         typename Shifting::template Sums<Dim> shiftSums;
+        auto row = implicitRows.begin(static_cast<std::size_t>(a));
         for (const auto b : in.search.neighbours(a)) {
             const auto nb = static_cast<std::size_t>(b);
             const auto g = pairGeometry(in.search, W, xa, set.position[nb]);
@@ -134,9 +139,11 @@ double computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W,
             acc += t.viscous;
             maxRate = std::max(maxRate, t.rate);
             shifting.addPair(shiftSums, W, g.rab, g.r, g.gradW, shiftScratch, nb);
+            implicitRows.addPair(row, rhoa, g.rab, g.r2, g.F, nb);
         }
         acceleration[a] = acc;
         shifting.finish(shiftSums, static_cast<std::size_t>(a), shiftScratch);
+        implicitRows.finish(row, static_cast<std::size_t>(a));
     }
     return maxRate;
 }
