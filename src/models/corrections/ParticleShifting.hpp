@@ -3,8 +3,9 @@
 // The particle-shifting catalogue, for particleShifting.model: each model reads its own keys of
 // `particleShifting:`, and a solver holds the one chosen as a ShiftingModel. Adding a model is
 // its file plus one entry in ShiftingCatalogue. A model has: name; keys(); fromDict();
-// coefficient(); shift() (its own pair loop), and the pieces of it that let a solver's pair loop
-// at the same positions form its sums instead: Sums<Dim>, prepare(), addPair(), finish(), move().
+// coefficient(); and the pieces that let a solver's pair loop at the step's positions form its
+// sums: Sums<Dim>, prepare(), addPair(), finish(), then move() (SunParticleShifting::shift runs
+// them in a pair loop of its own, which the tests compare the solvers' loops with).
 //
 // Example specification (system/sphDict):
 //   particleShifting:
@@ -37,12 +38,6 @@ struct NoShifting {
     template <int Dim>
     SunParticleShifting::Result move(particles::ParticleSet<Dim>&, double, double, double,
                                      const ShiftScratch<Dim>&) const {
-        return {};
-    }
-    template <int Dim, class Kernel>
-    SunParticleShifting::Result shift(particles::ParticleSet<Dim>&,
-                                      const particles::NeighbourSearch<Dim>&, const Kernel&, double,
-                                      double, ShiftScratch<Dim>&) const {
         return {};
     }
 };

@@ -50,6 +50,7 @@
 #include <cstddef>
 #include <functional>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 // SUNDIALS' opaque types, so that this header does not pull in its C headers.
@@ -405,28 +406,29 @@ void addViscousSolveWarning(const Result& solve, Report& report) {
     }
 }
 
-/// The implicit viscous step with the case's model. A model that is not linear never comes
-/// here: models::createViscosity refuses solution: implicit with it.
-template <int Dim, class Kernel>
-typename ImplicitViscosity<Dim>::Result
-solveImplicitly(ImplicitViscosity<Dim>& implicit, const models::ViscosityModel& model,
-                particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
-                const Kernel& W, typename ImplicitViscosity<Dim>::WallVelocity walls,
-                const std::vector<Eigen::Matrix<double, Dim, 1>>& wallVelocity, double dt) {
-    return models::withViscosity(
-        model, [&](const auto& viscosity) -> typename ImplicitViscosity<Dim>::Result {
-            using Model = std::decay_t<decltype(viscosity)>;
-            if constexpr (Model::linear) {
-                return implicit.solve(set, search, W, viscosity, walls, wallVelocity, dt);
-            } else {
-                throw std::logic_error(std::string("viscosity model ") + Model::name +
-                                       " cannot be solved implicitly");
+/// Calls f(viscosity, rows) with the viscous terms of a solver's pair loop, each with its own
+/// type: without an implicit step (implicit null), the case's model and NoImplicitRows; with
+/// one, NoViscosity (the step applies the viscosity, not the loop) and the model's ImplicitRows.
+template <int Dim, class F>
+decltype(auto) withViscousTerms(const models::ViscosityModel& model,
+                                ImplicitViscosity<Dim>* implicit,
+                                const particles::ParticleSet<Dim>& set, F&& f) {
+    return models::withViscosity(model, [&](const auto& viscosity) -> decltype(auto) {
+        using Model = std::decay_t<decltype(viscosity)>;
+        // (A model that is not linear is never implicit: createViscosity refuses it.)
+        if constexpr (Model::linear && !std::is_same_v<Model, models::NoViscosity>) {
+            if (implicit) {
+                return f(models::NoViscosity{},
+                         ImplicitRows<Dim, Model>{*implicit, viscosity, set});
             }
-        });
+        }
+        return f(viscosity, NoImplicitRows{});
+    });
 }
 
 /// The implicit viscous step with the case's model, its rows formed by a solver's pair loop
-/// (ImplicitRows).
+/// (ImplicitRows). A model that is not linear never comes here: models::createViscosity refuses
+/// solution: implicit with it.
 template <int Dim>
 typename ImplicitViscosity<Dim>::Result
 solveFormedRows(ImplicitViscosity<Dim>& implicit, const models::ViscosityModel& model,

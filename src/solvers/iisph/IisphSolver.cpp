@@ -18,7 +18,6 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
-#include <type_traits>
 
 namespace sluice::iisph {
 
@@ -348,24 +347,16 @@ void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
         implicitViscosity_->prepareRows(set_, search_, W_, Walls::mirrored, viscousVelocity_);
     }
     std::visit(
-        [&](const auto& viscosity, const auto& shifting) {
-            using Model = std::decay_t<decltype(viscosity)>;
-            // (A model that is not linear is never implicit: createViscosity refuses it.)
-            if constexpr (Model::linear && !std::is_same_v<Model, models::NoViscosity>) {
-                if (implicitViscosity_) {
-                    const solvers::ImplicitRows<Dim, Model> rows{*implicitViscosity_, viscosity,
-                                                                 set_};
+        [&](const auto& shifting) {
+            solvers::withViscousTerms<Dim>(
+                viscosity_, implicitViscosity_.get(), set_,
+                [&](const auto& viscosity, const auto& rows) {
                     iisph::nonPressureAcceleration(
-                        set_, search_, pairKernels_, walls_, W_, models::NoViscosity{}, shifting,
-                        shiftScratch_, rows, gravity_, viscousVelocity_, fields_.advectedVelocity);
-                    return;
-                }
-            }
-            iisph::nonPressureAcceleration(set_, search_, pairKernels_, walls_, W_, viscosity,
-                                           shifting, shiftScratch_, solvers::NoImplicitRows{},
-                                           gravity_, viscousVelocity_, fields_.advectedVelocity);
+                        set_, search_, pairKernels_, walls_, W_, viscosity, shifting, shiftScratch_,
+                        rows, gravity_, viscousVelocity_, fields_.advectedVelocity);
+                });
         },
-        viscosity_, shifting_);
+        shifting_);
 }
 
 template <int Dim, class Kernel>

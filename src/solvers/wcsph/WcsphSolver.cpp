@@ -15,7 +15,6 @@
 #include "solvers/wcsph/computeDensityRate.hpp"
 
 #include <chrono>
-#include <type_traits>
 #include <cstdio>
 #include <ostream>
 
@@ -554,23 +553,16 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
         implicitViscosity_->prepareRows(set_, search_, W_, viscousWalls(), viscousVelocity_);
     }
     maxViscousRate_ = std::visit(
-        [&](const auto& viscosity, const auto& shifting) {
-            using Model = std::decay_t<decltype(viscosity)>;
-            // (A model that is not linear is never implicit: createViscosity refuses it.)
-            if constexpr (Model::linear && !std::is_same_v<Model, models::NoViscosity>) {
-                if (implicitViscosity_) {
-                    const solvers::ImplicitRows<Dim, Model> rows{*implicitViscosity_, viscosity,
-                                                                 set_};
-                    return wcsph::computeAcceleration<Dim, Kernel>(
-                        in, W_, models::NoViscosity{}, tensile_, shifting, shiftScratch_, rows,
-                        gravity_, acceleration_);
-                }
-            }
-            return wcsph::computeAcceleration<Dim, Kernel>(in, W_, viscosity, tensile_, shifting,
-                                                           shiftScratch_, solvers::NoImplicitRows{},
-                                                           gravity_, acceleration_);
+        [&](const auto& shifting) {
+            return solvers::withViscousTerms<Dim>(
+                viscosity_, implicitViscosity_.get(), set_,
+                [&](const auto& viscosity, const auto& rows) {
+                    return wcsph::computeAcceleration<Dim, Kernel>(in, W_, viscosity, tensile_,
+                                                                   shifting, shiftScratch_, rows,
+                                                                   gravity_, acceleration_);
+                });
         },
-        viscosity_, shifting_);
+        shifting_);
 }
 
 template <int Dim, class Kernel>
