@@ -32,6 +32,9 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonComputatio
     FiltersCore FiltersGeneral FiltersModeling FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML
     IOXMLParser)
 find_package(SUNDIALS REQUIRED)
+# Parallel runs (src/parallel): Open MPI and Zoltan.
+find_package(MPI REQUIRED COMPONENTS CXX)
+find_package(Zoltan REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(applications)

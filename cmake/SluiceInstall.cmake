@@ -13,7 +13,7 @@
 #   cmake --install build/release --prefix /opt/sluice --component development only the libraries
 
 set(sluice_libraries sluice_core sluice_particles sluice_kernels sluice_models sluice_io
-    sluice_integration sluice_postprocessing sluice_solvers sluice_generation)
+    sluice_integration sluice_postprocessing sluice_solvers sluice_generation sluice_parallel)
 foreach(library IN LISTS sluice_libraries)
     string(REPLACE "sluice_" "" short ${library})
     set_target_properties(${library} PROPERTIES EXPORT_NAME ${short})

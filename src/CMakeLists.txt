@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(kernels)
 add_subdirectory(particles)
+add_subdirectory(parallel)
 add_subdirectory(models)
 add_subdirectory(integration)
 add_subdirectory(io)

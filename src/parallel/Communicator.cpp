@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "Communicator.hpp"
+
+#include <stdexcept>
+#include <vector>
+
+namespace sluice::parallel {
+
+MpiSession::MpiSession(int& argc, char**& argv) {
+    int provided = 0;
+    MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided);
+    if (provided < MPI_THREAD_FUNNELED) {
+        MPI_Abort(MPI_COMM_WORLD, 1);
+    }
+}
+
+MpiSession::~MpiSession() {
+    int finalized = 0;
+    MPI_Finalized(&finalized);
+    if (!finalized) {
+        MPI_Finalize();
+    }
+}
+
+Communicator::Communicator()
+    : comm_(MPI_COMM_WORLD) {
+    int initialised = 0;
+    MPI_Initialized(&initialised);
+    if (!initialised) {
+        throw std::logic_error("parallel::Communicator: MPI is not started (MpiSession)");
+    }
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+}
+
+double Communicator::max(double x) const {
+    double y = x;
+    MPI_Allreduce(&x, &y, 1, MPI_DOUBLE, MPI_MAX, comm_);
+    return y;
+}
+
+double Communicator::min(double x) const {
+    double y = x;
+    MPI_Allreduce(&x, &y, 1, MPI_DOUBLE, MPI_MIN, comm_);
+    return y;
+}
+
+double Communicator::sum(double x) const {
+    // Gathered and added in rank order, so that the sum does not depend on the reduction tree
+    // MPI picks: a run on N ranks gives the same bits every time.
+    std::vector<double> all(static_cast<std::size_t>(size_));
+    MPI_Allgather(&x, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
+    double s = 0.0;
+    for (const double v : all) {
+        s += v;
+    }
+    return s;
+}
+
+std::int64_t Communicator::sum(std::int64_t x) const {
+    std::int64_t y = x;
+    MPI_Allreduce(&x, &y, 1, MPI_INT64_T, MPI_SUM, comm_);
+    return y;
+}
+
+bool Communicator::any(bool x) const {
+    int in = x ? 1 : 0;
+    int out = in;
+    MPI_Allreduce(&in, &out, 1, MPI_INT, MPI_MAX, comm_);
+    return out != 0;
+}
+
+std::optional<std::string> Communicator::first(const std::optional<std::string>& text) const {
+    const int mine = text ? rank_ : size_;
+    int lowest = mine;
+    MPI_Allreduce(&mine, &lowest, 1, MPI_INT, MPI_MIN, comm_);
+    if (lowest == size_) {
+        return std::nullopt;
+    }
+    long length = lowest == rank_ ? static_cast<long>(text->size()) : 0;
+    MPI_Bcast(&length, 1, MPI_LONG, lowest, comm_);
+    std::string s = lowest == rank_ ? *text : std::string(static_cast<std::size_t>(length), ' ');
+    MPI_Bcast(s.data(), static_cast<int>(length), MPI_CHAR, lowest, comm_);
+    return s;
+}
+
+void Communicator::barrier() const {
+    MPI_Barrier(comm_);
+}
+
+} // namespace sluice::parallel
