@@ -30,7 +30,7 @@ find_package(OpenMP REQUIRED COMPONENTS C CXX)
 find_package(yaml-cpp REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel CommonComputationalGeometry
     FiltersCore FiltersGeneral FiltersModeling FiltersSources IOCore IOGeometry IOLegacy IOPLY IOXML
-    IOXMLParser)
+    IOXMLParser IOParallelXML)
 find_package(SUNDIALS REQUIRED)
 # Parallel runs (src/parallel): Open MPI and Zoltan.
 find_package(MPI REQUIRED COMPONENTS CXX)

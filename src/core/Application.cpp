@@ -29,6 +29,14 @@ int threadCount() {
 }
 
 namespace {
+int processCount = 1;
+} // namespace
+
+void setProcessCount(int n) {
+    processCount = n;
+}
+
+namespace {
 
 /// The options every application has, then its own.
 std::vector<Option> allOptions(const std::vector<Option>& own) {
@@ -91,7 +99,7 @@ void printBanner(const std::string& name, int argc, char** argv,
               << "Case    : "
               << std::filesystem::weakly_canonical(std::filesystem::absolute(caseDir)).string()
               << "\n"
-              << "nProcs  : 1\n"
+              << "nProcs  : " << processCount << "\n"
               << "Threads : " << threadCount() << " (OpenMP; OMP_NUM_THREADS sets it)\n\n";
 }
 

@@ -51,4 +51,7 @@ int runApplication(const std::string& name, const std::string& purpose, int argc
 /// The OpenMP threads a parallel region gets (1 without OpenMP).
 int threadCount();
 
+/// The banner's nProcs: the MPI ranks of a parallel run (default 1).
+void setProcessCount(int n);
+
 } // namespace sluice::core

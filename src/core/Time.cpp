@@ -14,6 +14,13 @@ std::string timeName(double t) {
     return formatNumber(t);
 }
 
+std::filesystem::path particleFile(const std::filesystem::path& timeDir) {
+    const auto serial = timeDir / "particles.vtp";
+    const auto parallel = timeDir / "particles.pvtp";
+    return !std::filesystem::exists(serial) && std::filesystem::exists(parallel) ? parallel
+                                                                                 : serial;
+}
+
 std::vector<TimeDirectory> timeDirectories(const std::filesystem::path& caseDir) {
     std::vector<TimeDirectory> out;
     std::error_code ec;
@@ -30,7 +37,7 @@ std::vector<TimeDirectory> timeDirectories(const std::filesystem::path& caseDir)
         if (err != std::errc() || end != name.data() + name.size() || !std::isfinite(value)) {
             continue;
         }
-        if (!std::filesystem::exists(entry.path() / "particles.vtp")) {
+        if (!std::filesystem::exists(particleFile(entry.path()))) {
             continue;
         }
         out.push_back({name, value, entry.path()});

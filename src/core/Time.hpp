@@ -23,7 +23,12 @@ struct TimeDirectory {
     std::filesystem::path path;
 };
 
-/// Every directory of `caseDir` whose name is a number and which holds `particles.vtp`,
+/// The particle file of a time directory: particles.vtp, or a parallel run's particles.pvtp
+/// (with its pieces) where only that exists.
+std::filesystem::path particleFile(const std::filesystem::path& timeDir);
+
+/// Every directory of `caseDir` whose name is a number and which holds `particles.vtp` (or
+/// particles.pvtp),
 /// in increasing time. Hidden (temporary) directories are ignored.
 std::vector<TimeDirectory> timeDirectories(const std::filesystem::path& caseDir);
 

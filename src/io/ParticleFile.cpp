@@ -13,6 +13,7 @@
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
+#include <vtkIndent.h>
 #include <vtkIntArray.h>
 #include <vtkLZ4DataCompressor.h>
 #include <vtkLZMADataCompressor.h>
@@ -28,6 +29,7 @@
 #include <vtkXMLDataParser.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUtilities.h>
 #include <vtkZLibDataCompressor.h>
 
 #include <algorithm>
@@ -380,10 +382,14 @@ bool endsWithClosingTag(const std::filesystem::path& file) {
 
 } // namespace
 
+namespace {
+
+/// The first `count` particles of `set` as the case format's PolyData.
 template <int Dim>
-void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
-                       double time, double particleSpacing, const Extras& extras) {
-    const auto n = static_cast<vtkIdType>(set.size());
+vtkSmartPointer<vtkPolyData> particlePolyData(const particles::ParticleSet<Dim>& set,
+                                              std::size_t count, double time,
+                                              double particleSpacing, const Extras& extras) {
+    const auto n = static_cast<vtkIdType>(count);
     vtkNew<vtkPoints> points;
     points->SetDataTypeToDouble();
     points->SetNumberOfPoints(n);
@@ -413,7 +419,7 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
         vertices->InsertNextCell(1, &i);
     }
 
-    vtkNew<vtkPolyData> poly;
+    auto poly = vtkSmartPointer<vtkPolyData>::New();
     poly->SetPoints(points);
     poly->SetVerts(vertices);
     vtkPointData* pd = poly->GetPointData();
@@ -424,7 +430,7 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     pd->AddArray(kind);
     pd->AddArray(id);
     for (const auto& e : extras.arrays) {
-        if (e.values.size() != set.size() * static_cast<std::size_t>(e.components)) {
+        if (e.values.size() != count * static_cast<std::size_t>(e.components)) {
             throw std::logic_error("extra array '" + e.name + "' has the wrong size");
         }
         auto a = doubleArray(e.name.c_str(), e.components, n);
@@ -478,8 +484,14 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
         }
         pd->AddArray(region);
     }
+    return poly;
+}
 
-    vtkNew<vtkXMLPolyDataWriter> writer;
+/// Writes with `writer` (a PolyData writer, serial or parallel) in the case format's encoding,
+/// into `file`, and checks that all of it was written.
+template <class Writer>
+void writeChecked(Writer& writer, const std::filesystem::path& file, vtkPolyData* poly,
+                  const std::filesystem::path& written) {
     VtkMessages messages(writer);
     writer->SetFileName(file.c_str());
     writer->SetInputData(poly);
@@ -489,7 +501,7 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     writer->SetHeaderTypeToUInt64();
     // VTK does not notice every failed write (a file size limit cut its appended data short and
     // Write() still returned 1): the file must end with the closing tag it writes last.
-    if (writer->Write() != 1 || !messages.text().empty() || !endsWithClosingTag(file)) {
+    if (writer->Write() != 1 || !messages.text().empty() || !endsWithClosingTag(written)) {
         const bool full =
             writer->GetErrorCode() == vtkErrorCode::OutOfDiskSpaceError || messages.text().empty();
         throw core::OutputError(
@@ -499,8 +511,92 @@ void writeParticleFile(const std::filesystem::path& file, const particles::Parti
     }
 }
 
+} // namespace
+
 template <int Dim>
-ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
+void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
+                       double time, double particleSpacing, const Extras& extras) {
+    const auto poly = particlePolyData(set, set.size(), time, particleSpacing, extras);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writeChecked(writer, file, poly, file);
+}
+
+template <int Dim>
+void writeParticlePiece(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
+                        std::size_t count, double time, double particleSpacing,
+                        const Extras& extras, int piece, int pieces) {
+    const auto poly = particlePolyData(set, count, time, particleSpacing, extras);
+    const auto own = pieceFile(file, piece);
+    vtkNew<vtkXMLPolyDataWriter> writer;
+    writeChecked(writer, own, poly, own);
+    if (piece != 0) {
+        return;
+    }
+    // The summary, as VTK's parallel PolyData reader (and ParaView) reads it: the point arrays
+    // each piece has, and the pieces. (VTK's own parallel writer lists only the pieces of the
+    // process that writes the summary unless it has a controller, whose collectives would have
+    // to match the solver's.)
+    vtkNew<vtkXMLDataElement> root;
+    root->SetName("VTKFile");
+    root->SetAttribute("type", "PPolyData");
+    root->SetAttribute("version", "1.0");
+    root->SetAttribute("byte_order", "LittleEndian");
+    root->SetAttribute("header_type", "UInt64");
+    vtkNew<vtkXMLDataElement> grid;
+    grid->SetName("PPolyData");
+    grid->SetAttribute("GhostLevel", "0");
+    const auto describe = [](vtkDataArray* a) {
+        vtkNew<vtkXMLDataElement> e;
+        e->SetName("PDataArray");
+        e->SetAttribute("type", a->GetDataType() == VTK_DOUBLE  ? "Float64"
+                                : a->GetDataType() == VTK_INT   ? "Int32"
+                                : a->GetDataType() == VTK_FLOAT ? "Float32"
+                                                                : "Int64");
+        if (a->GetName()) {
+            e->SetAttribute("Name", a->GetName());
+        }
+        e->SetIntAttribute("NumberOfComponents", a->GetNumberOfComponents());
+        return e;
+    };
+    vtkNew<vtkXMLDataElement> pointData;
+    pointData->SetName("PPointData");
+    vtkPointData* pd = poly->GetPointData();
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a) {
+        pointData->AddNestedElement(describe(pd->GetArray(a)));
+    }
+    grid->AddNestedElement(pointData);
+    vtkNew<vtkXMLDataElement> points;
+    points->SetName("PPoints");
+    auto coordinates = describe(poly->GetPoints()->GetData());
+    coordinates->SetAttribute("Name", "Points");
+    points->AddNestedElement(coordinates);
+    grid->AddNestedElement(points);
+    for (int p = 0; p < pieces; ++p) {
+        vtkNew<vtkXMLDataElement> e;
+        e->SetName("Piece");
+        e->SetAttribute("Source", pieceFile(file, p).filename().c_str());
+        grid->AddNestedElement(e);
+    }
+    root->AddNestedElement(grid);
+    std::ofstream out(file);
+    out << "<?xml version=\"1.0\"?>\n";
+    vtkIndent indent;
+    vtkXMLUtilities::FlattenElement(root, out, &indent, 0); // ends with a newline
+    out.close();
+    if (!out || !endsWithClosingTag(file)) {
+        throw core::OutputError("cannot write " + file.string() +
+                                ": the disk is full or a file size limit was reached");
+    }
+}
+
+std::filesystem::path pieceFile(const std::filesystem::path& summary, int piece) {
+    return summary.parent_path() / (summary.stem().string() + "_" + std::to_string(piece) + ".vtp");
+}
+
+namespace {
+
+template <int Dim>
+ParticleFile<Dim> readOneFile(const std::filesystem::path& file, bool mayBeEmpty) {
     const std::string name = file.string();
     const auto fail = [&name](const std::string& what) -> core::InputError {
         return core::InputError(name, 0, "", what);
@@ -556,7 +652,7 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
         throw fail("VTK cannot read it as XML PolyData: " + firstLine(messages.text()));
     }
     const vtkIdType n = poly->GetNumberOfPoints();
-    if (n == 0) {
+    if (n == 0 && !mayBeEmpty) {
         throw fail("expected particles, found no points");
     }
 
@@ -687,10 +783,107 @@ ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
     return out;
 }
 
+/// The pieces a .pvtp lists (<Piece Source="..."/>), relative to its directory.
+std::vector<std::filesystem::path> pieceSources(const std::filesystem::path& file) {
+    const auto fail = [&](const std::string& what) {
+        return core::InputError(file.string(), 0, "", what);
+    };
+    if (!std::filesystem::exists(file)) {
+        throw fail("the particle file does not exist");
+    }
+    vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+    vtkSmartPointer<vtkXMLDataElement> root;
+    root.TakeReference(vtkXMLUtilities::ReadElementFromFile(file.c_str()));
+    if (!root || std::string(root->GetName()) != "VTKFile" ||
+        root->GetAttribute("type") == nullptr ||
+        std::string(root->GetAttribute("type")) != "PPolyData") {
+        throw fail("expected a VTK parallel PolyData file (<VTKFile type=\"PPolyData\">)");
+    }
+    vtkXMLDataElement* grid = root->FindNestedElementWithName("PPolyData");
+    std::vector<std::filesystem::path> pieces;
+    for (int i = 0; grid && i < grid->GetNumberOfNestedElements(); ++i) {
+        vtkXMLDataElement* e = grid->GetNestedElement(i);
+        if (std::string(e->GetName()) != "Piece") {
+            continue;
+        }
+        const char* source = e->GetAttribute("Source");
+        if (source == nullptr || std::filesystem::path(source).is_absolute() ||
+            std::string(source).find("..") != std::string::npos) {
+            throw fail("a <Piece> without a Source in its own directory");
+        }
+        pieces.push_back(file.parent_path() / source);
+    }
+    if (pieces.empty()) {
+        throw fail("expected <Piece Source=...> elements, found none");
+    }
+    return pieces;
+}
+
+/// The pieces of a parallel run's particles.pvtp, one after the other, as one file: each is a
+/// whole particle file (checked as one); field values and regions are the first piece's.
+template <int Dim>
+ParticleFile<Dim> readPieces(const std::filesystem::path& file) {
+    ParticleFile<Dim> out;
+    std::unordered_map<std::int64_t, std::string> seen;
+    bool first = true;
+    for (const auto& source : pieceSources(file)) {
+        auto piece = readOneFile<Dim>(source, true);
+        auto& set = out.particles;
+        for (std::size_t i = 0; i < piece.particles.size(); ++i) {
+            const auto& p = piece.particles;
+            const auto [it, inserted] = seen.emplace(p.id[i], source.filename().string());
+            if (!inserted) {
+                throw core::InputError(file.string(), 0, "",
+                                       "the id " + std::to_string(p.id[i]) + " is in " +
+                                           it->second + " and in " + source.filename().string() +
+                                           "; ids must be unique");
+            }
+            set.add(p.position[i], p.velocity[i], p.density[i], p.pressure[i], p.mass[i],
+                    p.kindOf(i), p.id[i]);
+        }
+        if (first) {
+            out.time = piece.time;
+            out.particleSpacing = piece.particleSpacing;
+            out.extras = piece.extras;
+            first = false;
+            continue;
+        }
+        for (auto& a : out.extras.arrays) {
+            const ExtraArray* more = piece.extras.array(a.name);
+            if (more == nullptr || more->components != a.components) {
+                throw core::InputError(source.string(), 0, "",
+                                       "the array '" + a.name +
+                                           "' of the first piece is missing "
+                                           "or has another component count");
+            }
+            a.values.insert(a.values.end(), more->values.begin(), more->values.end());
+        }
+    }
+    if (out.particles.empty()) {
+        throw core::InputError(file.string(), 0, "", "expected particles, found no points");
+    }
+    out.particles.shrinkToFit();
+    return out;
+}
+
+} // namespace
+
+template <int Dim>
+ParticleFile<Dim> readParticleFile(const std::filesystem::path& file) {
+    if (file.extension() == ".pvtp") {
+        return readPieces<Dim>(file);
+    }
+    return readOneFile<Dim>(file, false);
+}
+
 template void writeParticleFile<2>(const std::filesystem::path&, const particles::ParticleSet<2>&,
                                    double, double, const Extras&);
 template void writeParticleFile<3>(const std::filesystem::path&, const particles::ParticleSet<3>&,
                                    double, double, const Extras&);
+template void writeParticlePiece<2>(const std::filesystem::path&, const particles::ParticleSet<2>&,
+                                    std::size_t, double, double, const Extras&, int, int);
+template void writeParticlePiece<3>(const std::filesystem::path&, const particles::ParticleSet<3>&,
+                                    std::size_t, double, double, const Extras&, int, int);
 template ParticleFile<2> readParticleFile<2>(const std::filesystem::path&);
 template ParticleFile<3> readParticleFile<3>(const std::filesystem::path&);
 

@@ -66,9 +66,21 @@ template <int Dim>
 void writeParticleFile(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
                        double time, double particleSpacing, const Extras& extras = {});
 
+/// A parallel run's share of a time directory: the first `count` particles of `set` as piece
+/// `piece` of `pieces`, <dir>/<stem>_<piece>.vtp beside `file` (<dir>/<stem>.pvtp), and with
+/// piece 0 also `file` itself, the summary that lists every piece (VTK's parallel XML writer),
+/// which ParaView opens as one data set.
+template <int Dim>
+void writeParticlePiece(const std::filesystem::path& file, const particles::ParticleSet<Dim>& set,
+                        std::size_t count, double time, double particleSpacing,
+                        const Extras& extras, int piece, int pieces);
+/// <dir>/<stem>_<piece>.vtp for the summary <dir>/<stem>.pvtp.
+std::filesystem::path pieceFile(const std::filesystem::path& summary, int piece);
+
 /// Reads and checks `file`: every contract array with its component count, finite values,
 /// positive mass and density, kind in {0, 1, 2}, unique ids, and z = 0 in 2D. Problems are
-/// core::InputError naming the file, the array and the first bad particle.
+/// core::InputError naming the file, the array and the first bad particle. A .pvtp (a parallel
+/// run's) is read as its pieces one after the other, each checked so, the ids over all.
 template <int Dim>
 ParticleFile<Dim> readParticleFile(const std::filesystem::path& file);
 

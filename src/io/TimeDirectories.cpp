@@ -66,7 +66,8 @@ void replaceDirectory(const fs::path& staging, const fs::path& target, const fs:
 
 /// Writes the .pvd of the time directories present and of `adding` (about to appear) to a
 /// staging file beside it, and returns that file: a rename makes it the case's .pvd.
-fs::path stagePvd(const fs::path& caseDir, const std::optional<std::string>& adding);
+fs::path stagePvd(const fs::path& caseDir, const std::optional<std::string>& adding,
+                  const std::string& addingFile = "particles.vtp");
 
 } // namespace
 
@@ -92,27 +93,22 @@ void removeStaleStaging(const fs::path& caseDir) {
 
 namespace {
 
-template <int Dim>
-fs::path writeTimeDirectoryOrThrow(const fs::path& caseDir, double time,
-                                   const particles::ParticleSet<Dim>& set, double particleSpacing,
-                                   const Extras& extras) {
-    const std::string name = core::timeName(time);
-    const fs::path target = caseDir / name;
-    const fs::path staging = caseDir / ("." + name + uniqueSuffix());
+fs::path stagingDirectoryOrThrow(const fs::path& caseDir, double time, const std::string& tag) {
+    const fs::path staging = caseDir / ("." + core::timeName(time) + ".tmp-" + tag);
     fs::remove_all(staging);
     fs::create_directories(staging);
-    try {
-        writeParticleFile<Dim>(staging / "particles.vtp", set, time, particleSpacing, extras);
-    } catch (...) {
-        fs::remove_all(staging);
-        throw;
-    }
+    return staging;
+}
+
+fs::path publishOrThrow(const fs::path& caseDir, const fs::path& staging, double time) {
+    const std::string name = core::timeName(time);
+    const fs::path target = caseDir / name;
     // The .pvd that lists the new directory is written before the directory appears, so that
     // the two renames below follow each other: a kill between them leaves the new directory
     // complete and not yet listed, and the next start of a solver lists it (writePvd).
     fs::path pvd;
     try {
-        pvd = stagePvd(caseDir, name);
+        pvd = stagePvd(caseDir, name, core::particleFile(staging).filename().string());
     } catch (...) {
         fs::remove_all(staging);
         throw;
@@ -126,20 +122,50 @@ fs::path writeTimeDirectoryOrThrow(const fs::path& caseDir, double time,
     return target;
 }
 
+template <int Dim>
+fs::path writeTimeDirectoryOrThrow(const fs::path& caseDir, double time,
+                                   const particles::ParticleSet<Dim>& set, double particleSpacing,
+                                   const Extras& extras) {
+    const fs::path staging = stagingDirectoryOrThrow(caseDir, time, std::to_string(::getpid()));
+    try {
+        writeParticleFile<Dim>(staging / "particles.vtp", set, time, particleSpacing, extras);
+    } catch (...) {
+        fs::remove_all(staging);
+        throw;
+    }
+    return publishOrThrow(caseDir, staging, time);
+}
+
+/// f(), its file system errors (ENOSPC, EDQUOT, EROFS, ...) an OutputError about `what`.
+template <class F>
+auto asOutputError(const fs::path& what, F&& f) {
+    try {
+        return f();
+    } catch (const fs::filesystem_error& e) {
+        throw core::OutputError("cannot write the time directory " + what.string() + ": " +
+                                e.code().message());
+    }
+}
+
 } // namespace
 
 template <int Dim>
 fs::path writeTimeDirectory(const fs::path& caseDir, double time,
                             const particles::ParticleSet<Dim>& set, double particleSpacing,
                             const Extras& extras) {
-    try {
+    return asOutputError(caseDir / core::timeName(time), [&] {
         return writeTimeDirectoryOrThrow<Dim>(caseDir, time, set, particleSpacing, extras);
-    } catch (const fs::filesystem_error& e) {
-        // A directory that cannot be made or renamed: ENOSPC, EDQUOT, EROFS, ...
-        throw core::OutputError("cannot write the time directory " +
-                                (caseDir / core::timeName(time)).string() + ": " +
-                                e.code().message());
-    }
+    });
+}
+
+fs::path stagingDirectory(const fs::path& caseDir, double time, const std::string& tag) {
+    return asOutputError(caseDir / core::timeName(time),
+                         [&] { return stagingDirectoryOrThrow(caseDir, time, tag); });
+}
+
+fs::path publishTimeDirectory(const fs::path& caseDir, const fs::path& staging, double time) {
+    return asOutputError(caseDir / core::timeName(time),
+                         [&] { return publishOrThrow(caseDir, staging, time); });
 }
 
 void writePvd(const fs::path& caseDir) {
@@ -148,7 +174,8 @@ void writePvd(const fs::path& caseDir) {
 
 namespace {
 
-fs::path stagePvd(const fs::path& caseDir, const std::optional<std::string>& adding) {
+fs::path stagePvd(const fs::path& caseDir, const std::optional<std::string>& adding,
+                  const std::string& addingFile) {
     vtkNew<vtkXMLDataElement> root;
     root->SetName("VTKFile");
     root->SetAttribute("type", "Collection");
@@ -177,7 +204,11 @@ fs::path stagePvd(const fs::path& caseDir, const std::optional<std::string>& add
         std::sort(times.begin(), times.end());
     }
     for (const auto& [time, timeName] : times) {
-        std::vector<std::string> parts{timeName + "/particles.vtp"};
+        // The directory being added is still staged: its file is the one it will hold.
+        std::vector<std::string> parts{
+            adding && timeName == *adding
+                ? timeName + "/" + addingFile
+                : fs::relative(core::particleFile(caseDir / timeName), caseDir).generic_string()};
         parts.insert(parts.end(), surfaces.begin(), surfaces.end());
         for (std::size_t part = 0; part < parts.size(); ++part) {
             vtkNew<vtkXMLDataElement> dataset;

@@ -31,6 +31,15 @@ std::filesystem::path writeTimeDirectory(const std::filesystem::path& caseDir, d
                                          const particles::ParticleSet<Dim>& set,
                                          double particleSpacing, const Extras& extras = {});
 
+/// The two halves of writeTimeDirectory, for a parallel run whose ranks write their pieces
+/// into one directory: stagingDirectory() makes the hidden, empty <caseDir>/.<time>.tmp-<tag>
+/// (tag: the same on every rank); once it is complete, publishTimeDirectory() lists it in the
+/// .pvd and renames it into place, as writeTimeDirectory does. Failures are OutputErrors.
+std::filesystem::path stagingDirectory(const std::filesystem::path& caseDir, double time,
+                                       const std::string& tag);
+std::filesystem::path publishTimeDirectory(const std::filesystem::path& caseDir,
+                                           const std::filesystem::path& staging, double time);
+
 /// Rewrites <caseName>.pvd to list every time directory of the case: its particles.vtp as
 /// part 0, and each surface of geometryDir (in name order) as parts 1, 2, ... at every time.
 void writePvd(const std::filesystem::path& caseDir);

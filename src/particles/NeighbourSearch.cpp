@@ -345,7 +345,8 @@ void NeighbourSearch<Dim>::adoptCellOrder() {
 
 template <int Dim>
 void NeighbourSearch<Dim>::listNeighbours(const std::vector<Vec>& positions,
-                                          const std::vector<std::int32_t>& kind) {
+                                          const std::vector<std::int32_t>& kind,
+                                          std::size_t listed) {
     const auto n = static_cast<std::ptrdiff_t>(positions.size());
     active_.resize(positions.size());
 #pragma omp parallel for schedule(static)
@@ -368,7 +369,7 @@ void NeighbourSearch<Dim>::listNeighbours(const std::vector<Vec>& positions,
         }
     }
     markCellsNearActive();
-    fillLists(positions, &kind);
+    fillLists(positions, &kind, listed);
 }
 
 template <int Dim>
@@ -430,7 +431,7 @@ void NeighbourSearch<Dim>::markCellsNearActive() {
 
 template <int Dim>
 void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions,
-                                     const std::vector<std::int32_t>* kind) {
+                                     const std::vector<std::int32_t>* kind, std::size_t listed) {
     const std::size_t n = positions.size();
     const auto m = static_cast<std::ptrdiff_t>(n);
     // Candidates are read in cell order: the positions themselves once they are in it, else a
@@ -468,7 +469,7 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions,
             for (std::size_t i = first; i < last; ++i) {
                 start_[i] = static_cast<Index>(count);
                 const bool passive = kind != nullptr && active_[i] == 0;
-                if (!passive || nearActive_[cellOfParticle_[i]] != 0) {
+                if (i < listed && (!passive || nearActive_[cellOfParticle_[i]] != 0)) {
                     count = collectNeighbours(i, positions[i], sorted, sink, count, passive);
                 }
             }

@@ -33,6 +33,7 @@
 
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <vector>
@@ -87,7 +88,10 @@ public:
     /// the reordered positions without binning them again (cellOrder() becomes the identity).
     void adoptCellOrder();
     /// The neighbour lists (with kinds, as findNeighbours) of the positions the cell list holds.
-    void listNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind);
+    /// Only the first `listed` particles get lists (the others, a parallel run's ghosts, are
+    /// found as neighbours but list none).
+    void listNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind,
+                        std::size_t listed = std::numeric_limits<std::size_t>::max());
 
     /// Whether the lists still hold every pair within the radius (not the skin) of `positions`:
     /// the skin is positive, and no particle has moved more than half of it since they were
@@ -159,7 +163,8 @@ private:
                                   std::size_t count, bool onlyActive) const;
     /// nearActive_ from cellActive_: whether a kind-0 particle is in the stencil of each cell.
     void markCellsNearActive();
-    void fillLists(const std::vector<Vec>& positions, const std::vector<std::int32_t>* kind);
+    void fillLists(const std::vector<Vec>& positions, const std::vector<std::int32_t>* kind,
+                   std::size_t listed = std::numeric_limits<std::size_t>::max());
 
     /// The lists of particles [first, last) in one thread's buffer: `count` entries from
     /// `entries`.

@@ -3,6 +3,7 @@ add_library(sluice_solvers
     common/CaseSetup.cpp
     common/Gmres.cpp
     common/ImplicitViscosity.cpp
+    common/ParallelParticles.cpp
     common/RunLoop.cpp
     common/runSolver.cpp
     wcsph/WcsphSolver.cpp
@@ -13,7 +14,7 @@ target_include_directories(sluice_solvers PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
                            $<INSTALL_INTERFACE:include/sluice>)
 target_link_libraries(sluice_solvers PUBLIC sluice::core sluice::io sluice::particles
                                             sluice::kernels sluice::models sluice::integration
-                                            sluice::postprocessing)
+                                            sluice::postprocessing sluice::parallel)
 target_link_libraries(sluice_solvers PRIVATE SUNDIALS::sunlinsolpcg_shared SUNDIALS::sunlinsolspgmr_shared
                                              SUNDIALS::nvecopenmp_shared)
 sluice_set_warnings(sluice_solvers)

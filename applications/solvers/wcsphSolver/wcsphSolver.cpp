@@ -1,15 +1,13 @@
 // SPDX-License-Identifier: Apache-2.0
-// wcsphSolver: weakly compressible SPH on a Sluice case (src/solvers/wcsph/WcsphSolver.hpp).
+// wcsphSolver: weakly compressible SPH on a Sluice case (src/solvers/wcsph/WcsphSolver.hpp),
+// serially or on MPI ranks: mpirun -np N wcsphSolver -parallel.
 
 #include "solvers/wcsph/WcsphSolver.hpp"
-#include "core/Application.hpp"
 #include "solvers/common/runSolver.hpp"
 
 int main(int argc, char** argv) {
     using namespace sluice;
-    return core::runApplication(
+    return solvers::solverMain(
         "wcsphSolver", "Weakly compressible SPH: runs the case to time.endTime of system/sphDict.",
-        argc, argv, [](const core::Arguments& args) {
-            return solvers::runSolver(args.caseDir, "wcsph", wcsph::createWcsphSolver);
-        });
+        argc, argv, "wcsph", wcsph::createWcsphSolver, true);
 }

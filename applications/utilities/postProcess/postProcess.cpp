@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
                 std::cout << "Time = " << times[i].name << "\n";
                 solvers::SetupMode mode;
                 mode.checkOnly = true;
-                mode.startFile = times[i].path / "particles.vtp";
+                mode.startFile = core::particleFile(times[i].path);
                 mode.postProcess = solvers::PostProcessing{*function, times.front().value, i > 0};
                 std::ostringstream setupLog; // the solver's banner, once per time: not shown
                 create(args.caseDir, sph, setupLog, mode);

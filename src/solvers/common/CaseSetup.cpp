@@ -36,10 +36,10 @@ void warnUnusedSections(const io::SphDict& sph, const std::vector<std::string>& 
 fs::path startFile(const fs::path& caseDir, const io::SphDict& sph) {
     if (sph.time.startFrom == "latestTime") {
         if (const auto latest = core::latestTime(caseDir)) {
-            return latest->path / "particles.vtp";
+            return core::particleFile(latest->path);
         }
     }
-    return caseDir / "0" / "particles.vtp";
+    return core::particleFile(caseDir / "0");
 }
 
 io::SphDict readSolverDict(const fs::path& caseDir, const std::string& solver) {
@@ -179,6 +179,7 @@ CaseData<Dim> loadCase(const fs::path& caseDir, const io::SphDict& sph, const Se
     c.sph = sph;
     c.fluid = io::readFluidProperties(caseDir / "constant" / "fluidProperties", sph.dimensions);
     c.checkOnly = mode.checkOnly;
+    c.parallel = mode.parallel;
     c.postProcess = mode.postProcess;
     const bool run = mode.startFile.empty();
 

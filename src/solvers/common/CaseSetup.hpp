@@ -84,6 +84,7 @@ struct SetupMode {
     bool checkOnly = false;                    ///< set up and check, write nothing
     std::filesystem::path startFile;           ///< empty: startFile(caseDir, sph)
     std::optional<PostProcessing> postProcess; ///< with startFile and checkOnly
+    bool parallel = false; ///< -parallel: on MPI's ranks (ParallelParticles.hpp)
 };
 
 template <int Dim>
@@ -99,6 +100,7 @@ struct CaseData {
     bool restarted = false;       ///< started from a time directory other than 0/ at t = 0
     bool checkOnly = false;       ///< checkCase: set up and check, write nothing
     std::optional<PostProcessing> postProcess; ///< postProcess: evaluate this at the start
+    bool parallel = false;                     ///< -parallel
 };
 
 /// The viscosity model of the case (models/viscosity/ViscosityModels.hpp), for a solver whose

@@ -12,6 +12,7 @@
 #include "particles/ParticleSet.hpp"
 #include "solvers/common/StepSolver.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -24,16 +25,18 @@ namespace sluice::solvers {
 /// shortfall at a free surface is the kernel's cut-off, not an error).
 enum class DensityError { absolute, compression };
 
+/// Over the first `particles` of the set (a parallel run's owned ones; default all).
 template <int Dim>
 StepReport fluidReport(const particles::ParticleSet<Dim>& set, double rho0,
-                       DensityError measure = DensityError::absolute) {
+                       DensityError measure = DensityError::absolute,
+                       std::size_t particles = std::numeric_limits<std::size_t>::max()) {
     StepReport r;
     double sum = 0.0;
     double speedSum = 0.0;
     double maxSpeed2 = 0.0;
     double maxError = 0.0;
     std::size_t count = 0;
-    const auto n = static_cast<std::ptrdiff_t>(set.size());
+    const auto n = static_cast<std::ptrdiff_t>(std::min(particles, set.size()));
 #pragma omp parallel for schedule(static) reduction(+ : sum, speedSum, count) reduction(max : maxSpeed2, maxError)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (set.kindOf(i) != particles::Kind::fluid) {
@@ -74,11 +77,13 @@ double fluidHeight(const particles::ParticleSet<Dim>& set,
     return high >= low ? high - low + dx : 0.0;
 }
 
-/// The number of fluid particles.
+/// The number of fluid particles (among the first `particles`).
 template <int Dim>
-std::size_t fluidCount(const particles::ParticleSet<Dim>& set) {
+std::size_t fluidCount(const particles::ParticleSet<Dim>& set,
+                       std::size_t particles = std::numeric_limits<std::size_t>::max()) {
     std::size_t count = 0;
-    for (std::size_t i = 0; i < set.size(); ++i) {
+    const std::size_t n = std::min(particles, set.kind.size());
+    for (std::size_t i = 0; i < n; ++i) {
         count += set.kindOf(i) == particles::Kind::fluid ? 1 : 0;
     }
     return count;

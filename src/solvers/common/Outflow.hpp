@@ -28,6 +28,7 @@
 #include "postprocessing/FunctionObjects.hpp"
 #include "solvers/common/StepSolver.hpp"
 
+#include <algorithm>
 #include <array>
 #include <filesystem>
 #include <fstream>
@@ -95,6 +96,17 @@ public:
     std::string describe() const {
         return "allowed region " + point(box_.min) + " to " + point(box_.max) + " m (" + origin_ +
                "); fluid particles that leave it are removed";
+    }
+
+    /// How many of the first `count` particles are fluid outside the region (with a finite
+    /// state), without removing them.
+    std::size_t escaping(const particles::ParticleSet<Dim>& set, std::size_t count) const {
+        std::size_t leaving = 0;
+        const std::size_t n = std::min(count, set.size());
+        for (std::size_t i = 0; i < n; ++i) {
+            leaving += escapes(set, i) ? 1 : 0;
+        }
+        return leaving;
     }
 
     /// Finds the fluid particles outside the region with a finite state; when there are any,

@@ -5,6 +5,7 @@
 #include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
+#include "parallel/Communicator.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -81,7 +82,12 @@ int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesys
     log << "Starting time loop at t = " << core::formatNumber(startTime)
         << " s to endTime = " << core::formatNumber(settings.endTime) << " s\n";
 
+    const parallel::Communicator* const ranks = solver.communicator();
     while (solver.time() < settings.endTime * (1.0 - 1e-12)) {
+        if (ranks) {
+            // mpirun passes SIGINT and SIGTERM to every rank, but not at the same instant.
+            pendingSignal = static_cast<int>(ranks->max(static_cast<double>(pendingSignal)));
+        }
         if (pendingSignal != 0) {
             if (settings.writeTimeDirectories) {
                 solver.write(caseDir);
@@ -125,7 +131,18 @@ int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesys
             bad = solver.diagnoseBlowUp();
         } catch (const core::OutputError&) {
             throw; // a function object's file could not be written: not a blow-up
+        } catch (const CollectiveError& e) {
+            bad = e.what(); // every rank has it
         } catch (const std::runtime_error& e) {
+            if (ranks) {
+                // This rank alone: the others wait for it in the step, so the run ends here.
+                std::fprintf(stderr,
+                             "Error: rank %d, in the step from t = %s s: %s\nThe parallel run "
+                             "stops without writing its state.\n",
+                             ranks->rank(), core::formatNumber(t).c_str(), e.what());
+                std::fflush(stderr);
+                MPI_Abort(ranks->handle(), 2);
+            }
             // A step that cannot go on (a position that is not finite reaching the neighbour
             // search, a particle far out of the domain) is a blow-up too: the last good state
             // is written and the run stops with the same message.

@@ -7,8 +7,13 @@
 #include <algorithm>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
+
+namespace sluice::parallel {
+class Communicator;
+}
 
 namespace sluice::solvers {
 
@@ -78,6 +83,17 @@ public:
     /// A description of what went wrong (NaN, a particle far out, density error over 100 %),
     /// naming the first bad particles, or nothing when the state is sound.
     virtual std::optional<std::string> diagnoseBlowUp() const = 0;
+    /// The ranks of a parallel run (-parallel), or nothing for a serial one: the run loop
+    /// agrees with the other ranks on signals and errors through it.
+    virtual const parallel::Communicator* communicator() const { return nullptr; }
+};
+
+/// An error every rank of a parallel run throws at the same point, having agreed on it (so
+/// the run loop may write the last good state with all ranks); any other error on one rank
+/// ends the whole parallel run (MPI_Abort), since the others wait for it.
+class CollectiveError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
 };
 
 } // namespace sluice::solvers

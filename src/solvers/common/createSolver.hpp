@@ -7,6 +7,7 @@
 #include "io/TimeDirectories.hpp"
 #include "kernels/Kernels.hpp"
 #include "solvers/common/CaseSetup.hpp"
+#include "solvers/common/ParallelParticles.hpp"
 #include "solvers/common/StepSolver.hpp"
 
 #include <filesystem>
@@ -32,12 +33,15 @@ std::unique_ptr<StepSolver> createSolver(const std::filesystem::path& caseDir,
                                          const SetupMode& mode) {
     const auto withDimension = [&]<int Dim>() {
         auto data = loadCase<Dim>(caseDir, sph, mode);
-        if (!mode.checkOnly) {
+        if (!mode.checkOnly && writesCaseFiles(mode.parallel)) {
             // What a killed run left: its staging copies go, and the .pvd lists exactly the
             // time directories there are (a kill between a directory's rename and the .pvd's
             // left the newest one unlisted).
             io::removeStaleStaging(caseDir);
             io::writePvd(caseDir);
+        }
+        if (mode.parallel) {
+            parallel::Communicator().barrier();
         }
         return createSolver<Solver, Dim>(std::move(data), log);
     };

@@ -20,7 +20,14 @@ using SolverFactory = std::function<std::unique_ptr<StepSolver>(
     const SetupMode& mode)>;
 
 /// Runs the case with the solver named `solver` ("wcsph"); returns the exit status.
+/// `parallel`: on the MPI ranks of mpirun (MPI started).
 int runSolver(const std::filesystem::path& caseDir, const std::string& solver,
-              const SolverFactory& create);
+              const SolverFactory& create, bool parallel = false);
+
+/// A solver application's main(): its options (-parallel besides the common ones), MPI
+/// started for -parallel, with rank 0 alone printing (the banner, the log, the messages),
+/// then runSolver. `parallelRuns`: whether the solver runs in parallel yet.
+int solverMain(const std::string& application, const std::string& purpose, int argc, char** argv,
+               const std::string& solver, const SolverFactory& create, bool parallelRuns);
 
 } // namespace sluice::solvers

@@ -42,7 +42,9 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     , diffusionModel_(data.sph.densityDiffusion.model)
     , gravity_(data.fluid.gravity.template head<Dim>())
     , outflow_(set_, data.start.time, data.start.extras, W_.supportRadius(), domain_,
-               data.restarted, data.checkOnly ? std::filesystem::path() : data.caseDir)
+               data.restarted,
+               data.checkOnly || !solvers::writesCaseFiles(data.parallel) ? std::filesystem::path()
+                                                                          : data.caseDir)
     , leaks_(W_, data.particleSpacing)
     , dx_(data.particleSpacing)
     , h_(W_.h())
@@ -56,6 +58,13 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     set_.shrinkToFit(); // a set made by add() holds up to twice its size
     const auto& sph = data.sph;
     refuseCombinations(sph);
+    latticeStability_ = latticeStability(); // of the whole case, before it is distributed
+    if (data.parallel) {
+        refuseInParallel(data);
+        parallel_ = std::make_unique<solvers::ParallelParticles<Dim>>(
+            solvers::DecomposeSettings::read(data.caseDir), search_.radius(), domain_);
+        parallel_->distribute(set_);
+    }
     shifting_ = models::createShifting(sph.section("particleShifting"));
     if (sph.integrator.type == "arkode") {
         createArkode(data);
@@ -73,7 +82,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     viscousVelocity_.assign(n, Vec::Zero());
     pOverRho2_.assign(n, 0.0);
     tensileR_.assign(tensile_.enabled() ? n : 0, 0.0); // only read when the correction is on
-    fluidCount_ = solvers::fluidCount(set_);
+    countParticles();
     startAcceleration(data);
     writeBanner(log, data);
     functions_ = solvers::createFunctionObjects(
@@ -101,6 +110,42 @@ void WcsphSolver<Dim, Kernel>::refuseCombinations(const io::SphDict& sph) {
                            "error control would count as error; use integrator leapfrog or "
                            "symplecticEuler with it");
     }
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& data) {
+    // What the parallel run does not do yet (issue 16): each named at its key.
+    const auto& sph = data.sph;
+    const std::string notYet = " is not yet available in a parallel run (-parallel); run the "
+                               "case serially, or without it";
+    if (sph.integrator.type == "arkode") {
+        solvers::failAtKey(sph, "integrator", "type", "integrator arkode" + notYet);
+    }
+    if (sph.viscosity.solution == "implicit") {
+        solvers::failAtKey(sph, "viscosity", "solution", "implicit viscosity" + notYet);
+    }
+    if (sph.dictionary && sph.dictionary->has("functions")) {
+        sph.dictionary->failWith("functions", "function objects" + notYet);
+    }
+    if (models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
+                                           data.start.extras.regions)) {
+        throw core::InputError((data.caseDir / "system" / "particleDict").string(), 0, "motion",
+                               "moving walls" + notYet);
+    }
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::countParticles() {
+    const std::size_t owned = ownedCount();
+    std::size_t fluid = solvers::fluidCount(set_, owned);
+    std::size_t all = owned;
+    if (parallel_) {
+        const auto& comm = parallel_->communicator();
+        fluid = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(fluid)));
+        all = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(all)));
+    }
+    fluidCount_ = fluid;
+    particleCount_ = all;
 }
 
 template <int Dim, class Kernel>
@@ -148,8 +193,9 @@ void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& d
     const auto* a = data.start.extras.array("acceleration");
     const auto* r = data.start.extras.array("densityRate");
     const auto rate = data.start.extras.fieldValues.find("maxViscousRate");
+    // A parallel run's particles have been distributed: it starts from their state afresh.
     const bool continuing = data.restarted && a && r && a->components == 3 &&
-                            rate != data.start.extras.fieldValues.end();
+                            rate != data.start.extras.fieldValues.end() && !parallel_;
     if (continuing) {
         // Continue from the acceleration the last step left, bit for bit. The particles are
         // in the order of the run's last listing; the run that wrote them listed again (and
@@ -207,14 +253,14 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
                                            const solvers::CaseData<Dim>& data) const {
     const auto& sph = data.sph;
-    log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << set_.size() - fluidCount_
+    log << "WCSPH, " << Dim << "D: " << fluidCount_ << " fluid and " << particleCount_ - fluidCount_
         << " wall particles, dx = " << core::formatNumber(dx_) << " m\n"
         << "  kernel " << Kernel::name << ", h = " << core::formatNumber(h_)
         << " m, support radius " << core::formatNumber(W_.supportRadius())
         << " m, pressure gradient lattice scale "
         << core::formatNumber(pressureGradient_.latticeScale)
         << (sph.kernel.latticeCorrection ? " (latticeCorrection)" : " (none)") << "\n"
-        << "  " << latticeStability() << "\n"
+        << "  " << latticeStability_ << "\n"
         << "  soundSpeed c0 = " << core::formatNumber(eos_.soundSpeed()) << " m/s ("
         << data.soundSpeedReason << ")\n"
         << "  equation of state: Tait, gamma = " << core::formatNumber(eos_.pressureDegree())
@@ -236,6 +282,9 @@ void WcsphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
     }
     log << "\n";
     log << "  " << outflow_.describe() << "\n";
+    if (parallel_) {
+        log << "  parallel: " << parallel_->describe() << "\n";
+    }
     if (data.restarted) {
         log << "  restarted from " << data.startFile.string()
             << " at t = " << core::formatNumber(time_) << " s\n";
@@ -272,6 +321,9 @@ std::vector<solvers::TimeStepCriterion> WcsphSolver<Dim, Kernel>::timeStepCriter
     // doc/theory.md §8.5: acoustic with the viscous rate, and the force criterion, times the
     // Courant number; the explicit-viscous limit of the model; maxDeltaT.
     const double acoustic = h_ / (eos_.soundSpeed() + h_ * maxViscousRate_);
+    if (parallel_) {
+        maxAcceleration2 = parallel_->communicator().max(maxAcceleration2);
+    }
     const double force = maxAcceleration2 > 0.0 ? std::sqrt(h_ / std::sqrt(maxAcceleration2))
                                                 : std::numeric_limits<double>::max();
     return {{"acoustic", courant_ * acoustic,
@@ -356,6 +408,18 @@ void WcsphSolver<Dim, Kernel>::advanceArkode(double dt, double newTime) {
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::removeEscapedParticles() {
+    if (parallel_) {
+        const auto& comm = parallel_->communicator();
+        const auto leaving =
+            comm.sum(static_cast<std::int64_t>(outflow_.escaping(set_, ownedCount())));
+        if (leaving > 0) {
+            throw solvers::CollectiveError(
+                std::to_string(leaving) + " fluid particle(s) left the allowed region (" +
+                outflow_.describe() +
+                "); removing particles is not yet available in a parallel run (-parallel)");
+        }
+        return;
+    }
     const auto kept = outflow_.remove(set_, time_);
     if (!kept) {
         return;
@@ -435,7 +499,12 @@ void WcsphSolver<Dim, Kernel>::stageRates(double t, integration::ParticleState<D
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::shiftParticles() {
     const solvers::StageTimer timer(stageTimes_.integration);
-    const double maxSpeed = solvers::fluidReport(set_, eos_.restDensity()).maxSpeed;
+    double maxSpeed = solvers::fluidReport(set_, eos_.restDensity(),
+                                           solvers::DensityError::absolute, ownedCount())
+                          .maxSpeed;
+    if (parallel_) {
+        maxSpeed = parallel_->communicator().max(maxSpeed);
+    }
     // The shifts of the sums computeAcceleration formed at these positions (no particle has
     // moved since).
     std::visit(
@@ -443,6 +512,9 @@ void WcsphSolver<Dim, Kernel>::shiftParticles() {
             s.move(set_, W_.h(), dx_, maxSpeed / eos_.soundSpeed(), shiftScratch_);
         },
         shifting_);
+    if (parallel_) {
+        parallel_->refresh(set_.position); // a ghost's own sums lack the neighbours beyond it
+    }
 }
 
 template <int Dim, class Kernel>
@@ -468,6 +540,9 @@ void WcsphSolver<Dim, Kernel>::computeDensityRate() {
         wcsph::computeDensityRate<Dim, Kernel, Diffusion>(set_, search_, W_, p, gravity_,
                                                           densityRate_);
     });
+    if (parallel_) {
+        parallel_->refresh(densityRate_);
+    }
 }
 
 template <int Dim, class Kernel>
@@ -480,14 +555,31 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::updateNeighbours() {
     const solvers::StageTimer timer(stageTimes_.neighbours);
     // The lists hold until a particle has moved half the skin (NeighbourSearch.hpp), or the
-    // state was written: a restart from it lists again, so the run lists again too.
-    if (!wroteState_ && search_.listsHold(set_.position)) {
+    // state was written: a restart from it lists again, so the run lists again too. In a
+    // parallel run, until that happens on any rank.
+    const bool hold = !wroteState_ && search_.listsHold(set_.position);
+    if (parallel_ ? !parallel_->communicator().any(!hold) : hold) {
         return;
     }
     wroteState_ = false;
-    // Keep the particles in cell order, then list the neighbours.
+    if (!parallel_) {
+        // Keep the particles in cell order, then list the neighbours.
+        reorderByCell();
+        search_.listNeighbours(set_.position, set_.kind);
+        return;
+    }
+    // The owned particles to their ranks, in cell order there, then the ghosts after them:
+    // only the owned particles get lists.
+    parallel_->migrate(set_, acceleration_, densityRate_);
     reorderByCell();
-    search_.listNeighbours(set_.position, set_.kind);
+    parallel_->appendGhosts(set_, acceleration_, densityRate_);
+    search_.build(set_.position);
+    search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
+    const std::size_t n = set_.size();
+    viscousVelocity_.resize(n, Vec::Zero());
+    pOverRho2_.resize(n, 0.0);
+    tensileR_.resize(tensile_.enabled() ? n : 0, 0.0);
+    countParticles();
 }
 
 template <int Dim, class Kernel>
@@ -525,6 +617,10 @@ void WcsphSolver<Dim, Kernel>::updateWalls(double t, double dt) {
                                  dt,
                                  motions_ ? &wallAcceleration_ : nullptr};
     walls_->update(state, W_);
+    if (parallel_) {
+        // The walls' values come from their fluid neighbours, which a ghost wall lacks.
+        parallel_->refresh(set_.pressure, set_.density, viscousVelocity_);
+    }
 }
 
 template <int Dim, class Kernel>
@@ -563,6 +659,10 @@ void WcsphSolver<Dim, Kernel>::computeAcceleration() {
                 });
         },
         shifting_);
+    if (parallel_) {
+        parallel_->refresh(acceleration_);
+        maxViscousRate_ = parallel_->communicator().max(maxViscousRate_);
+    }
 }
 
 template <int Dim, class Kernel>
@@ -600,7 +700,11 @@ void WcsphSolver<Dim, Kernel>::solveViscosity(double dt) {
 
 template <int Dim, class Kernel>
 solvers::StepReport WcsphSolver<Dim, Kernel>::report() const {
-    auto r = solvers::fluidReport(set_, eos_.restDensity());
+    auto r = solvers::fluidReport(set_, eos_.restDensity(), solvers::DensityError::absolute,
+                                  ownedCount());
+    if (parallel_) {
+        r = parallel_->combine(r, solvers::fluidCount(set_, ownedCount()));
+    }
     char extra[128];
     if (implicitViscosity_) {
         std::snprintf(extra, sizeof extra, "  viscousIterations = %d  viscousResidual = %.2g",
@@ -627,7 +731,7 @@ solvers::StepReport WcsphSolver<Dim, Kernel>::report() const {
 
 template <int Dim, class Kernel>
 io::Extras
-WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration,
+WcsphSolver<Dim, Kernel>::extras(std::size_t count, const std::vector<Vec>& acceleration,
                                  const std::vector<double>& densityRate, double maxViscousRate,
                                  const std::vector<Vec>& viscousChange, double arkodeNextStep,
                                  const typename Outflow::Totals& removed) const {
@@ -635,14 +739,17 @@ WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration,
     e.fieldValues["smoothingLength"] = h_; // for ParaView's SPH filters, with the kernel's name
     e.fieldStrings["kernel"] = Kernel::name;
     outflow_.addTo(e, removed);
-    io::ExtraArray a{"acceleration", 3, std::vector<double>(3 * acceleration.size(), 0.0)};
-    for (std::size_t i = 0; i < acceleration.size(); ++i) {
+    io::ExtraArray a{"acceleration", 3, std::vector<double>(3 * count, 0.0)};
+    for (std::size_t i = 0; i < count; ++i) {
         for (int k = 0; k < Dim; ++k) {
             a.values[3 * i + static_cast<std::size_t>(k)] = acceleration[i][k];
         }
     }
     e.arrays.push_back(std::move(a));
-    e.arrays.push_back({"densityRate", 1, densityRate});
+    e.arrays.push_back(
+        {"densityRate", 1,
+         std::vector<double>(densityRate.begin(),
+                             densityRate.begin() + static_cast<std::ptrdiff_t>(count))});
     e.fieldValues["soundSpeed"] = eos_.soundSpeed();
     e.fieldValues["maxViscousRate"] = maxViscousRate;
     e.regions = regions_;
@@ -658,16 +765,34 @@ WcsphSolver<Dim, Kernel>::extras(const std::vector<Vec>& acceleration,
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
     wroteState_ = true;
-    io::writeTimeDirectory<Dim>(
-        caseDir, time_, set_, dx_,
-        extras(acceleration_, densityRate_, maxViscousRate_,
-               implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{},
-               arkodeNextStep_, outflow_.totals()));
+    writeState(caseDir, time_, set_, ownedCount(),
+               extras(ownedCount(), acceleration_, densityRate_, maxViscousRate_,
+                      implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{},
+                      arkodeNextStep_, outflow_.totals()));
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::writeState(const fs::path& caseDir, double time,
+                                          const particles::ParticleSet<Dim>& set, std::size_t owned,
+                                          const io::Extras& extras) const {
+    if (parallel_) {
+        solvers::writeParallelTimeDirectory<Dim>(parallel_->communicator(), caseDir, time, set,
+                                                 owned, dx_, extras);
+    } else {
+        io::writeTimeDirectory<Dim>(caseDir, time, set, dx_, extras);
+    }
+}
+
+template <int Dim, class Kernel>
+std::optional<std::string> WcsphSolver<Dim, Kernel>::diagnoseBlowUp() const {
+    const auto bad = solvers::diagnoseFluid(set_, eos_.restDensity(), leaks_, search_);
+    return parallel_ ? parallel_->communicator().first(bad) : bad;
 }
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::keepGoodState() {
     good_.set = set_;
+    good_.owned = ownedCount();
     good_.acceleration = acceleration_;
     good_.densityRate = densityRate_;
     good_.time = time_;
@@ -681,9 +806,9 @@ void WcsphSolver<Dim, Kernel>::keepGoodState() {
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
-    io::writeTimeDirectory<Dim>(caseDir, good_.time, good_.set, dx_,
-                                extras(good_.acceleration, good_.densityRate, good_.maxViscousRate,
-                                       good_.viscousChange, good_.arkodeNextStep, good_.removed));
+    writeState(caseDir, good_.time, good_.set, good_.owned,
+               extras(good_.owned, good_.acceleration, good_.densityRate, good_.maxViscousRate,
+                      good_.viscousChange, good_.arkodeNextStep, good_.removed));
 }
 
 std::unique_ptr<solvers::StepSolver> createWcsphSolver(const fs::path& caseDir,

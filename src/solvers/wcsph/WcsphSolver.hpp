@@ -33,6 +33,7 @@
 #include "solvers/common/Diagnostics.hpp"
 #include "solvers/common/ImplicitViscosity.hpp"
 #include "solvers/common/Outflow.hpp"
+#include "solvers/common/ParallelParticles.hpp"
 #include "solvers/common/StepSolver.hpp"
 
 #include <iosfwd>
@@ -49,7 +50,7 @@ public:
     WcsphSolver(solvers::CaseData<Dim> data, std::ostream& log);
 
     double time() const override { return time_; }
-    std::size_t particleCount() const override { return set_.size(); }
+    std::size_t particleCount() const override { return particleCount_; }
     std::size_t fluidParticleCount() const override { return fluidCount_; }
     double particleSpacing() const override { return dx_; }
     double smoothingLength() const override { return h_; }
@@ -61,8 +62,9 @@ public:
     void write(const std::filesystem::path& caseDir) const override;
     void keepGoodState() override;
     void writeGoodState(const std::filesystem::path& caseDir) const override;
-    std::optional<std::string> diagnoseBlowUp() const override {
-        return solvers::diagnoseFluid(set_, eos_.restDensity(), leaks_, search_);
+    std::optional<std::string> diagnoseBlowUp() const override;
+    const parallel::Communicator* communicator() const override {
+        return parallel_ ? &parallel_->communicator() : nullptr;
     }
 
     // For tests and benchmarks.
@@ -85,6 +87,8 @@ public:
 private:
     // Set-up.
     static void refuseCombinations(const io::SphDict& sph);
+    static void refuseInParallel(const solvers::CaseData<Dim>& data);
+    void countParticles(); ///< particleCount_ and fluidCount_, over every rank
     void createWalls(const solvers::CaseData<Dim>& data);
     void createArkode(const solvers::CaseData<Dim>& data);
     void createArkodeIntegrator(); ///< for the particles there are now
@@ -117,6 +121,7 @@ private:
 
     struct Snapshot {
         particles::ParticleSet<Dim> set;
+        std::size_t owned = 0; ///< the particles of this rank: the first `owned` of set
         std::vector<Vec> acceleration;
         std::vector<double> densityRate;
         double time = 0.0;
@@ -126,9 +131,16 @@ private:
         typename solvers::Outflow<Dim>::Totals removed;
     };
     using Outflow = solvers::Outflow<Dim>;
-    io::Extras extras(const std::vector<Vec>& acceleration, const std::vector<double>& densityRate,
-                      double maxViscousRate, const std::vector<Vec>& viscousChange,
-                      double arkodeNextStep, const typename Outflow::Totals& removed) const;
+    io::Extras extras(std::size_t count, const std::vector<Vec>& acceleration,
+                      const std::vector<double>& densityRate, double maxViscousRate,
+                      const std::vector<Vec>& viscousChange, double arkodeNextStep,
+                      const typename Outflow::Totals& removed) const;
+    /// The time directory of a state: serially, or with every rank's owned particles.
+    void writeState(const std::filesystem::path& caseDir, double time,
+                    const particles::ParticleSet<Dim>& set, std::size_t owned,
+                    const io::Extras& extras) const;
+    /// This rank's particles: all of them, or the owned ones of a parallel run.
+    std::size_t ownedCount() const { return parallel_ ? parallel_->owned() : set_.size(); }
 
     particles::ParticleSet<Dim> set_;
     std::vector<Vec> acceleration_;    ///< dv/dt at the end of the last step [m/s^2]
@@ -181,6 +193,9 @@ private:
     double maxViscousRate_ = 0.0;
     std::size_t fluidCount_ = 0;
     StageTimes stageTimes_;
+    std::unique_ptr<solvers::ParallelParticles<Dim>> parallel_; ///< -parallel
+    std::size_t particleCount_ = 0;                             ///< on every rank
+    std::string latticeStability_;                              ///< for the banner
     mutable bool warnedFixedStep_ = false;
     mutable std::string stepLimit_; ///< what set the last stableTimeStep(), for the log
 };

@@ -15,6 +15,7 @@
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
 #include <vtkTypeInt64Array.h>
+#include <vtkXMLPPolyDataReader.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLPolyDataWriter.h>
 
@@ -580,5 +581,71 @@ TEST(ParticleFile, AnInlineBlockSizeOfZeroIsAnInputErrorNotASignal) {
                            "block size 0"),
               std::string::npos)
         << message;
+    fs::remove_all(dir);
+}
+
+// A parallel run's time directory (issue 16): each rank's particles a piece, particles.pvtp the
+// summary. Read back as one file they are the pieces one after the other, bit for bit, extras
+// too; VTK's own parallel reader (what ParaView opens) sees every particle; a piece whose ids
+// repeat another's is refused.
+TEST(ParticleFile, PiecesOfAParallelRunReadAsOneFile) {
+    const auto dir = scratch("pieces");
+    const auto set = randomSet<3>(700);
+    const std::size_t cuts[] = {0, 250, 250, 700}; // piece 1 is empty
+    io::Extras all;
+    all.arrays.push_back({"densityRate", 1, std::vector<double>(set.size())});
+    for (std::size_t i = 0; i < set.size(); ++i) {
+        all.arrays[0].values[i] = std::sqrt(static_cast<double>(i) + 0.5);
+    }
+    all.fieldValues["soundSpeed"] = 14.5;
+    const fs::path summary = dir / "particles.pvtp";
+    for (int piece = 0; piece < 3; ++piece) {
+        std::vector<std::size_t> mine;
+        for (std::size_t i = cuts[piece]; i < cuts[piece + 1]; ++i) {
+            mine.push_back(i);
+        }
+        auto part = set;
+        part.keep(mine);
+        part.add(set.position[0], set.velocity[0], 1000.0, 0.0, 1.0, particles::Kind::fluid,
+                 -1); // a ghost: after the piece's own particles, not written
+        io::Extras extras = all;
+        extras.arrays[0].values.assign(all.arrays[0].values.begin() + cuts[piece],
+                                       all.arrays[0].values.begin() + cuts[piece + 1]);
+        io::writeParticlePiece<3>(summary, part, mine.size(), 0.25, 0.01, extras, piece, 3);
+    }
+    EXPECT_TRUE(fs::exists(dir / "particles_2.vtp"));
+    EXPECT_EQ(core::particleFile(dir), summary);
+
+    const auto back = io::readParticleFile<3>(summary);
+    EXPECT_TRUE(bitEqual(set.position, back.particles.position));
+    EXPECT_TRUE(bitEqual(set.velocity, back.particles.velocity));
+    EXPECT_TRUE(bitEqual(set.density, back.particles.density));
+    EXPECT_TRUE(bitEqual(set.id, back.particles.id));
+    EXPECT_TRUE(bitEqual(set.kind, back.particles.kind));
+    ASSERT_NE(back.extras.array("densityRate"), nullptr);
+    EXPECT_TRUE(bitEqual(back.extras.array("densityRate")->values, all.arrays[0].values));
+    EXPECT_EQ(back.time, 0.25);
+    EXPECT_EQ(back.extras.fieldValues.at("soundSpeed"), 14.5);
+
+    vtkNew<vtkXMLPPolyDataReader> reader;
+    reader->SetFileName(summary.c_str());
+    reader->Update();
+    EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 700);
+    EXPECT_NE(reader->GetOutput()->GetPointData()->GetArray("densityRate"), nullptr);
+
+    // Piece 2 written again with piece 0's particles: their ids are now in two pieces.
+    auto again = set;
+    again.keep({0, 1, 2});
+    io::Extras three = all;
+    three.arrays[0].values.resize(3);
+    io::writeParticlePiece<3>(summary, again, 3, 0.25, 0.01, three, 2, 3);
+    try {
+        io::readParticleFile<3>(summary);
+        ADD_FAILURE() << "repeated ids were read";
+    } catch (const core::InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("particles_0.vtp and in particles_2.vtp"),
+                  std::string::npos)
+            << e.what();
+    }
     fs::remove_all(dir);
 }

@@ -1,0 +1,222 @@
+// SPDX-License-Identifier: Apache-2.0
+#pragma once
+// ParallelParticles: a solver's particles on the MPI ranks of `-parallel` (doc/parallel.md).
+// Each rank holds the particles it owns, [0, owned()), and after them the ghosts, copies of
+// the particles of other ranks within the halo width (the support radius plus the Verlet skin)
+// of its part of space (parallel/Halo.hpp). The pair loops run over the owned particles; a
+// stage that computes a value from neighbours is followed by refresh() of that value, so that
+// a ghost always holds its owner's state and the per-particle stages (kick, drift, density,
+// equation of state) give it its owner's new values without any exchange.
+//
+// At each new listing (when the Verlet lists no longer hold on some rank) the ghosts are
+// dropped, the owned particles move to the rank that owns their place (Zoltan's cuts; new cuts
+// when the largest rank holds more than maxImbalance times the mean), the solver puts them in
+// cell order, and the ghosts are built again.
+//
+// system/decomposeDict (optional; every key has a default):
+//   method: rcb          # rcb | rib | hsfc (Zoltan's geometric partitioners)
+//   maxImbalance: 1.1    # the largest rank's particles over the mean that triggers new cuts
+
+#include "core/OutputError.hpp"
+#include "core/Strings.hpp"
+#include "core/Time.hpp"
+#include "io/TimeDirectories.hpp"
+#include "parallel/Communicator.hpp"
+#include "parallel/Decomposition.hpp"
+#include "parallel/Halo.hpp"
+#include "particles/NeighbourSearch.hpp"
+#include "particles/ParticleSet.hpp"
+#include "solvers/common/StepSolver.hpp"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace sluice::solvers {
+
+/// Whether this process writes the case's files that are not a rank's own (the log's files,
+/// postProcessing/): a serial run, or rank 0 of a parallel one.
+inline bool writesCaseFiles(bool parallel) {
+    return !parallel || parallel::Communicator().isMaster();
+}
+
+struct DecomposeSettings {
+    std::string method = "rcb";
+    double maxImbalance = 1.1;
+    std::string file; ///< the file read, or "" for the defaults
+
+    /// <caseDir>/system/decomposeDict, or the defaults when it does not exist.
+    static DecomposeSettings read(const std::filesystem::path& caseDir);
+};
+
+template <int Dim>
+class ParallelParticles {
+public:
+    using Set = particles::ParticleSet<Dim>;
+
+    ParallelParticles(const DecomposeSettings& settings, double haloWidth,
+                      std::optional<particles::PeriodicDomain<Dim>> domain)
+        : settings_(settings)
+        , decomposition_(comm_, Dim, settings.method)
+        , width_(haloWidth)
+        , domain_(std::move(domain)) {}
+
+    const parallel::Communicator& communicator() const { return comm_; }
+    std::size_t owned() const { return owned_; }
+    std::size_t ghosts() const { return halo_.ghostCount(); }
+
+    /// Every rank holds the whole case (read from its start file): each keeps an equal slice
+    /// of it, then the particles go to the ranks of the first cuts. `fields` follow the
+    /// particles.
+    template <class... T>
+    void distribute(Set& set, std::vector<T>&... fields) {
+        const std::size_t n = set.size();
+        const auto r = static_cast<std::size_t>(comm_.rank());
+        const auto p = static_cast<std::size_t>(comm_.size());
+        std::vector<std::size_t> slice;
+        for (std::size_t i = n * r / p; i < n * (r + 1) / p; ++i) {
+            slice.push_back(i);
+        }
+        set.keep(slice, buffer_);
+        (buffer_.apply(fields, slice), ...);
+        owned_ = set.size();
+        moveToOwners(set, true, fields...);
+    }
+
+    /// Before a listing: drops the ghosts and moves the owned particles to the rank that owns
+    /// their place (new cuts first when the load is out of balance).
+    template <class... T>
+    void migrate(Set& set, std::vector<T>&... fields) {
+        set.resize(owned_);
+        (fields.resize(owned_), ...);
+        const double largest = comm_.max(static_cast<double>(owned_));
+        const double mean =
+            static_cast<double>(comm_.sum(static_cast<std::int64_t>(owned_))) / comm_.size();
+        imbalance_ = mean > 0.0 ? largest / mean : 1.0;
+        moveToOwners(set, imbalance_ > settings_.maxImbalance, fields...);
+    }
+
+    /// After the owned particles were put in their order: the ghosts appended to them.
+    template <class... T>
+    void appendGhosts(Set& set, std::vector<T>&... fields) {
+        halo_.build(decomposition_, set.position, owned_, width_, domain_);
+        halo_.appendGhosts(set.position, set.velocity, set.density, set.pressure, set.mass,
+                           set.kind, set.id, fields...);
+        ++builds_;
+    }
+
+    /// The ghosts' elements of these fields become their owners'.
+    template <class... T>
+    void refresh(std::vector<T>&... fields) const {
+        halo_.refresh(fields...);
+    }
+
+    /// A rank's report (over its owned fluid particles, `fluid` of them) made the run's.
+    StepReport combine(const StepReport& mine, std::size_t fluid) const {
+        StepReport r = mine;
+        const auto total = comm_.sum(static_cast<std::int64_t>(fluid));
+        const auto f = static_cast<double>(fluid);
+        const double n = total > 0 ? static_cast<double>(total) : 1.0;
+        r.maxSpeed = comm_.max(mine.maxSpeed);
+        r.meanSpeed = comm_.sum(mine.meanSpeed * f) / n;
+        r.meanDensityError = comm_.sum(mine.meanDensityError * f) / n;
+        r.maxDensityError = comm_.max(mine.maxDensityError);
+        return r;
+    }
+
+    /// For the log: ranks, method, imbalance, halo.
+    std::string describe() const {
+        const auto ghostTotal = comm_.sum(static_cast<std::int64_t>(halo_.ghostCount()));
+        return std::to_string(comm_.size()) + " ranks (" + settings_.method +
+               (settings_.file.empty() ? std::string(", the default") : ", " + settings_.file) +
+               "), imbalance " + core::formatNumber(imbalance_) + ", ghosts " +
+               std::to_string(ghostTotal) + ", repartitions " + std::to_string(repartitions_);
+    }
+    double imbalance() const { return imbalance_; }
+    long repartitions() const { return repartitions_; }
+
+private:
+    template <class... T>
+    void moveToOwners(Set& set, bool newCuts, std::vector<T>&... fields) {
+        std::vector<int> destination(owned_);
+        if (newCuts) {
+            destination = decomposition_.partition(
+                {set.position.data()->data(), owned_ * static_cast<std::size_t>(Dim)});
+            ++repartitions_;
+        } else {
+            for (std::size_t i = 0; i < owned_; ++i) {
+                destination[i] = decomposition_.owner(set.position[i].data());
+            }
+        }
+        owned_ = parallel::migrate(comm_, destination, set.position, set.velocity, set.density,
+                                   set.pressure, set.mass, set.kind, set.id, fields...);
+    }
+
+    parallel::Communicator comm_;
+    DecomposeSettings settings_;
+    parallel::Decomposition decomposition_;
+    parallel::Halo<Dim> halo_;
+    particles::GatherBuffer buffer_;
+    double width_;
+    std::optional<particles::PeriodicDomain<Dim>> domain_;
+    std::size_t owned_ = 0;
+    double imbalance_ = 1.0;
+    long repartitions_ = -1; ///< the first cuts are not a repartition
+    long builds_ = 0;
+};
+
+/// A time directory written by every rank at once: each its first `count` particles as a
+/// piece of particles.pvtp (io::writeParticlePiece) into one staging directory, which rank 0
+/// then lists in the .pvd and renames into place (io::publishTimeDirectory), so that a time
+/// directory appears whole or not at all, as a serial run's does. A failure on any rank is an
+/// OutputError on every rank, and the staging directory is removed.
+template <int Dim>
+void writeParallelTimeDirectory(const parallel::Communicator& comm,
+                                const std::filesystem::path& caseDir, double time,
+                                const particles::ParticleSet<Dim>& set, std::size_t count,
+                                double particleSpacing, const io::Extras& extras) {
+    const std::string tag = *comm.first(
+        comm.isMaster() ? std::optional<std::string>(std::to_string(::getpid())) : std::nullopt);
+    std::optional<std::string> failure;
+    std::filesystem::path staging;
+    const auto agree = [&] {
+        if (const auto message = comm.first(failure)) {
+            if (comm.isMaster() && !staging.empty()) {
+                std::error_code ignored;
+                std::filesystem::remove_all(staging, ignored);
+            }
+            throw core::OutputError(*message);
+        }
+    };
+    try {
+        if (comm.isMaster()) {
+            staging = io::stagingDirectory(caseDir, time, tag);
+        }
+    } catch (const std::exception& e) {
+        failure = e.what();
+    }
+    agree();
+    staging = caseDir / ("." + core::timeName(time) + ".tmp-" + tag);
+    try {
+        io::writeParticlePiece<Dim>(staging / "particles.pvtp", set, count, time, particleSpacing,
+                                    extras, comm.rank(), comm.size());
+    } catch (const std::exception& e) {
+        failure = e.what();
+    }
+    agree();
+    try {
+        if (comm.isMaster()) {
+            io::publishTimeDirectory(caseDir, staging, time);
+        }
+    } catch (const std::exception& e) {
+        failure = e.what();
+    }
+    staging.clear(); // publishing removes it on failure
+    agree();
+}
+
+} // namespace sluice::solvers
