@@ -60,3 +60,9 @@ set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorial
 # tries five displays over 15 s and prints what the last attempt said.
 set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
                      case.tutorialsOpenInParaView PROPERTIES LABELS "case;paraview")
+
+# Parallel runs on MPI ranks (label parallel): up to 4 ranks of one thread on the cores there
+# are (--oversubscribe), so the test claims two processors.
+add_test(NAME parallel.wcsphAgainstSerial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run.sh)
+set_tests_properties(parallel.wcsphAgainstSerial PROPERTIES LABELS parallel
+                     ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 PROCESSORS 2)

@@ -30,6 +30,7 @@
 
 #include <unistd.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -85,6 +86,7 @@ public:
         (buffer_.apply(fields, slice), ...);
         owned_ = set.size();
         moveToOwners(set, true, fields...);
+        firstMigration_ = migrated_; // the particles of the file's slices are not migrations
     }
 
     /// Before a listing: drops the ghosts and moves the owned particles to the rank that owns
@@ -106,7 +108,7 @@ public:
         halo_.build(decomposition_, set.position, owned_, width_, domain_);
         halo_.appendGhosts(set.position, set.velocity, set.density, set.pressure, set.mass,
                            set.kind, set.id, fields...);
-        ++builds_;
+        ghostTotal_ = comm_.sum(static_cast<std::int64_t>(halo_.ghostCount()));
     }
 
     /// The ghosts' elements of these fields become their owners'.
@@ -130,11 +132,19 @@ public:
 
     /// For the log: ranks, method, imbalance, halo.
     std::string describe() const {
-        const auto ghostTotal = comm_.sum(static_cast<std::int64_t>(halo_.ghostCount()));
         return std::to_string(comm_.size()) + " ranks (" + settings_.method +
                (settings_.file.empty() ? std::string(", the default") : ", " + settings_.file) +
                "), imbalance " + core::formatNumber(imbalance_) + ", ghosts " +
-               std::to_string(ghostTotal) + ", repartitions " + std::to_string(repartitions_);
+               std::to_string(ghostTotal_) + ", repartitions " + std::to_string(repartitions_);
+    }
+    /// For a step's log line: the load imbalance, the ghosts on all ranks together and the
+    /// particles that changed rank since the first cuts.
+    std::string logFields() const {
+        char text[160];
+        std::snprintf(text, sizeof text, "  imbalance = %.3f  ghosts = %lld  migrated = %lld",
+                      imbalance_, static_cast<long long>(ghostTotal_),
+                      static_cast<long long>(migrated_ - firstMigration_));
+        return text;
     }
     double imbalance() const { return imbalance_; }
     long repartitions() const { return repartitions_; }
@@ -152,6 +162,11 @@ private:
                 destination[i] = decomposition_.owner(set.position[i].data());
             }
         }
+        std::int64_t leaving = 0;
+        for (const int d : destination) {
+            leaving += d == comm_.rank() ? 0 : 1;
+        }
+        migrated_ += comm_.sum(leaving);
         owned_ = parallel::migrate(comm_, destination, set.position, set.velocity, set.density,
                                    set.pressure, set.mass, set.kind, set.id, fields...);
     }
@@ -166,7 +181,9 @@ private:
     std::size_t owned_ = 0;
     double imbalance_ = 1.0;
     long repartitions_ = -1; ///< the first cuts are not a repartition
-    long builds_ = 0;
+    std::int64_t ghostTotal_ = 0;
+    std::int64_t migrated_ = 0;
+    std::int64_t firstMigration_ = 0;
 };
 
 /// A time directory written by every rank at once: each its first `count` particles as a

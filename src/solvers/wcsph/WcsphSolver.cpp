@@ -63,7 +63,6 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         refuseInParallel(data);
         parallel_ = std::make_unique<solvers::ParallelParticles<Dim>>(
             solvers::DecomposeSettings::read(data.caseDir), search_.radius(), domain_);
-        parallel_->distribute(set_);
     }
     shifting_ = models::createShifting(sph.section("particleShifting"));
     if (sph.integrator.type == "arkode") {
@@ -76,9 +75,11 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
                                            : models::withViscosity(viscosity_, [&](const auto& v) {
                                                  return v.explicitStepLimit(h_);
                                              });
+    startArrays(data);
+    if (parallel_) {
+        parallel_->distribute(set_, acceleration_, densityRate_);
+    }
     const std::size_t n = set_.size();
-    acceleration_.assign(n, Vec::Zero());
-    densityRate_.assign(n, 0.0);
     viscousVelocity_.assign(n, Vec::Zero());
     pOverRho2_.assign(n, 0.0);
     tensileR_.assign(tensile_.enabled() ? n : 0, 0.0); // only read when the correction is on
@@ -189,26 +190,43 @@ void WcsphSolver<Dim, Kernel>::createArkodeIntegrator() {
 }
 
 template <int Dim, class Kernel>
-void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& data) {
+bool WcsphSolver<Dim, Kernel>::continues(const solvers::CaseData<Dim>& data) {
     const auto* a = data.start.extras.array("acceleration");
     const auto* r = data.start.extras.array("densityRate");
-    const auto rate = data.start.extras.fieldValues.find("maxViscousRate");
-    // A parallel run's particles have been distributed: it starts from their state afresh.
-    const bool continuing = data.restarted && a && r && a->components == 3 &&
-                            rate != data.start.extras.fieldValues.end() && !parallel_;
-    if (continuing) {
-        // Continue from the acceleration the last step left, bit for bit. The particles are
-        // in the order of the run's last listing; the run that wrote them listed again (and
-        // reordered) in its next step, after the drift, and so does the first step here: the
-        // lists made now keep the order.
-        for (std::size_t i = 0; i < set_.size(); ++i) {
-            for (int k = 0; k < Dim; ++k) {
-                acceleration_[i][k] = a->values[3 * i + static_cast<std::size_t>(k)];
-            }
-            densityRate_[i] = r->values[i];
+    return data.restarted && a && r && a->components == 3 &&
+           data.start.extras.fieldValues.count("maxViscousRate") != 0;
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::startArrays(const solvers::CaseData<Dim>& data) {
+    const std::size_t n = set_.size();
+    acceleration_.assign(n, Vec::Zero());
+    densityRate_.assign(n, 0.0);
+    if (!continues(data)) {
+        return;
+    }
+    // Continue from the acceleration the last step left, bit for bit.
+    const auto& a = *data.start.extras.array("acceleration");
+    const auto& r = *data.start.extras.array("densityRate");
+    for (std::size_t i = 0; i < n; ++i) {
+        for (int k = 0; k < Dim; ++k) {
+            acceleration_[i][k] = a.values[3 * i + static_cast<std::size_t>(k)];
         }
-        maxViscousRate_ = rate->second;
-        {
+        densityRate_[i] = r.values[i];
+    }
+    maxViscousRate_ = data.start.extras.fieldValues.at("maxViscousRate");
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::startAcceleration(const solvers::CaseData<Dim>& data) {
+    if (continues(data)) {
+        // The acceleration is the file's (startArrays). The particles are in the order of the
+        // run's last listing; the run that wrote them listed again (and reordered) in its next
+        // step, after the drift, and so does the first step here: the lists made now keep the
+        // order. A parallel run's particles have been distributed: it lists them with ghosts.
+        if (parallel_) {
+            updateNeighbours();
+        } else {
             const solvers::StageTimer timer(stageTimes_.neighbours);
             search_.findNeighbours(set_.position, set_.kind);
         }
@@ -704,6 +722,7 @@ solvers::StepReport WcsphSolver<Dim, Kernel>::report() const {
                                   ownedCount());
     if (parallel_) {
         r = parallel_->combine(r, solvers::fluidCount(set_, ownedCount()));
+        r.extra += parallel_->logFields();
     }
     char extra[128];
     if (implicitViscosity_) {

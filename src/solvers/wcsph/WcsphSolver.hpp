@@ -92,6 +92,9 @@ private:
     void createWalls(const solvers::CaseData<Dim>& data);
     void createArkode(const solvers::CaseData<Dim>& data);
     void createArkodeIntegrator(); ///< for the particles there are now
+    /// Whether the start file holds what a restart needs to continue bit for bit.
+    static bool continues(const solvers::CaseData<Dim>& data);
+    void startArrays(const solvers::CaseData<Dim>& data); ///< acceleration_, densityRate_
     void startAcceleration(const solvers::CaseData<Dim>& data);
     void writeBanner(std::ostream& log, const solvers::CaseData<Dim>& data) const;
     std::string latticeStability() const;

@@ -1,0 +1,140 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# Parallel runs (issue 16): mpirun --oversubscribe -np 2, 3 and 4 wcsphSolver -parallel on the
+# dam break (damBreak2D without its function objects, 0.01 s, 327 steps) and on the periodic
+# Taylor-Green box with particle shifting (0.02 s) give the serial run's particles, matched by
+# id, to round-off (bounds: 1e-13 m, 1e-11 m/s, 1e-10 of the largest pressure; measured when
+# written: 1.7e-16 m, 4.9e-14 m/s, 1.8e-13 on the dam break); the same bits twice on 3 ranks;
+# restarts that change the number of ranks (2 -> 3, 2 -> serial, serial -> 4) give the same
+# answer; particles migrate between ranks; a case with bad input fails once, from rank 0, with
+# exit status 1; what does not run in parallel yet is refused at its key; SIGTERM to the ranks
+# writes the state as a complete parallel time directory.
+set -euo pipefail
+src="${SLUICE_DIR:?}"
+here="$(dirname "$(readlink -f "$0")")"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
+mpi() { # mpi N DIR LOG ARGS...: wcsphSolver -parallel on N ranks in DIR
+    local n=$1 dir=$2 log=$3
+    shift 3
+    (cd "$dir" && timeout 300 mpirun --oversubscribe -np "$n" wcsphSolver -parallel "$@" > "$log" 2>&1)
+}
+fail() { echo "FAILED: $*"; exit 1; }
+passed=0
+ok() { echo "ok   $*"; passed=$((passed + 1)); }
+bounds="1e-13 1e-11 1e-10"
+same() { # same A B WHAT
+    local out
+    out=$(/usr/bin/python3 "$here/compare.py" "$1" "$2" $bounds) || fail "$3: $out"
+    ok "$3: $out"
+}
+
+# prepare DIR TUTORIAL ENDTIME WRITEINTERVAL: the tutorial without its function objects.
+prepare() {
+    cp -r "$src/tutorials/wcsph/$2" "$1"
+    (cd "$1" && ./Allclean >/dev/null && particleGen >/dev/null)
+    if [ "$2" = taylorGreen2D ]; then
+        (cd "$1" && /usr/bin/python3 "$src/tutorials/wcsph/taylorGreen2D/setTaylorGreen.py" >/dev/null)
+    fi
+    sed -i '/^functions:/,$d' "$1/system/sphDict"
+    sed -i "s/^  endTime: .*/  endTime: $3/; s/^  writeInterval: .*/  writeInterval: $4/" "$1/system/sphDict"
+}
+
+# --- the dam break on 1, 2, 3, 4 ranks --------------------------------------------------------
+prepare "$work/serial" damBreak2D 0.01 0.005
+(cd "$work/serial" && wcsphSolver > log 2>&1) || fail "the serial dam break"
+for n in 2 3 4; do
+    cp -r "$work/serial" "$work/np$n" && rm -rf "$work/np$n"/0.0*
+    mpi "$n" "$work/np$n" log || { tail -5 "$work/np$n/log"; fail "the dam break on $n ranks"; }
+    [ -f "$work/np$n/0.01/particles_$((n - 1)).vtp" ] || fail "no piece $((n - 1)) in 0.01/"
+    grep -q 'file="0.01/particles.pvtp"' "$work/np$n/np$n.pvd" || fail "the .pvd does not list 0.01/particles.pvtp"
+    same "$work/serial/0.01/particles.vtp" "$work/np$n/0.01/particles.pvtp" "dam break, $n ranks against serial"
+done
+grep -q "nProcs  : 4" "$work/np4/log" || fail "the banner does not say nProcs 4"
+migrated=$(grep -o 'migrated = [0-9]*' "$work/np4/log" | tail -1 | cut -d' ' -f3)
+[ "${migrated:-0}" -gt 0 ] || fail "no particle changed rank on 4 ranks"
+ok "particles changed rank on 4 ranks: $migrated"
+[ "$(grep -c '^Time = ' "$work/np4/log")" = "$(grep -c '^Time = ' "$work/serial/log")" ] || fail "4 ranks took other steps than the serial run"
+
+cp -r "$work/np3" "$work/np3again" && rm -rf "$work/np3again"/0.0*
+mpi 3 "$work/np3again" log || fail "the second run on 3 ranks"
+for piece in 0 1 2; do
+    cmp -s "$work/np3/0.01/particles_$piece.vtp" "$work/np3again/0.01/particles_$piece.vtp" ||
+        fail "3 ranks twice: piece $piece differs"
+done
+ok "3 ranks twice: the same bits in every piece"
+
+# --- restarts that change the number of ranks -------------------------------------------------
+restart() { # restart DIR: from its latest time to 0.01
+    sed -i "s/^  endTime: .*/  endTime: 0.01\n  startFrom: latestTime/" "$1/system/sphDict"
+}
+cp -r "$work/serial" "$work/split" && rm -rf "$work/split"/0.0*
+sed -i "s/^  endTime: .*/  endTime: 0.005/" "$work/split/system/sphDict"
+mpi 2 "$work/split" log.first || fail "the first half on 2 ranks"
+restart "$work/split"
+cp -r "$work/split" "$work/splitSerial"
+mpi 3 "$work/split" log.second || fail "the restart on 3 ranks"
+grep -q "restarted from .*0.005/particles.pvtp" "$work/split/log.second" || fail "3 ranks did not restart from 0.005/particles.pvtp"
+same "$work/serial/0.01/particles.vtp" "$work/split/0.01/particles.pvtp" "2 ranks to 0.005, then 3"
+(cd "$work/splitSerial" && wcsphSolver > log.second 2>&1) || fail "the serial restart from 2 ranks' pieces"
+same "$work/serial/0.01/particles.vtp" "$work/splitSerial/0.01/particles.vtp" "2 ranks to 0.005, then serial"
+cp -r "$work/serial" "$work/fromSerial" && rm -rf "$work/fromSerial/0.01"
+restart "$work/fromSerial"
+mpi 4 "$work/fromSerial" log || fail "4 ranks from the serial 0.005/"
+same "$work/serial/0.01/particles.vtp" "$work/fromSerial/0.01/particles.pvtp" "serial to 0.005, then 4 ranks"
+
+# --- periodic, with particle shifting ---------------------------------------------------------
+prepare "$work/tgSerial" taylorGreen2D 0.02 0.01
+cp -r "$work/tgSerial" "$work/tg3"
+(cd "$work/tgSerial" && wcsphSolver > log 2>&1) || fail "the serial Taylor-Green box"
+mpi 3 "$work/tg3" log || { tail -5 "$work/tg3/log"; fail "the Taylor-Green box on 3 ranks"; }
+same "$work/tgSerial/0.02/particles.vtp" "$work/tg3/0.02/particles.pvtp" "periodic Taylor-Green with shifting, 3 ranks against serial"
+
+# --- bad input, and what does not run in parallel yet -----------------------------------------
+cp -r "$work/serial" "$work/broken" && rm -rf "$work/broken"/0.0*
+sed -i "s/^  endTime: .*/  endTime: -1/" "$work/broken/system/sphDict"
+status=0
+mpi 2 "$work/broken" log || status=$?
+[ "$status" = 1 ] || fail "bad input on 2 ranks: exit status $status, expected 1"
+[ "$(grep -c '^Error' "$work/broken/log")" = 1 ] || { cat "$work/broken/log"; fail "bad input on 2 ranks: not one message"; }
+grep -q "endTime" "$work/broken/log" || fail "bad input: the message does not name endTime"
+ok "bad input on 2 ranks: exit 1, one message: $(grep '^Error' "$work/broken/log" | head -c 120)"
+cp -r "$work/serial" "$work/functions" && rm -rf "$work/functions"/0.0*
+printf 'functions:\n  run:\n    type: summary\n' >> "$work/functions/system/sphDict"
+status=0
+mpi 2 "$work/functions" log || status=$?
+[ "$status" = 1 ] && grep -q "key 'functions'.*not yet available in a parallel run" "$work/functions/log" ||
+    { cat "$work/functions/log"; fail "function objects were not refused in parallel"; }
+ok "function objects refused in parallel at their key"
+status=0
+(cd "$work/functions" && timeout 60 mpirun --oversubscribe -np 2 iisphSolver -parallel > log.iisph 2>&1) || status=$?
+[ "$status" = 1 ] && grep -q "does not run in parallel yet" "$work/functions/log.iisph" ||
+    { cat "$work/functions/log.iisph"; fail "iisphSolver -parallel was not refused"; }
+ok "iisphSolver -parallel refused"
+
+# --- SIGTERM to the ranks ---------------------------------------------------------------------
+cp -r "$work/serial" "$work/signal" && rm -rf "$work/signal"/0.0*
+sed -i "s/^  endTime: .*/  endTime: 5/" "$work/signal/system/sphDict"
+(cd "$work/signal" && timeout 300 mpirun --oversubscribe -np 2 wcsphSolver -parallel > log 2>&1) &
+runner=$!
+for _ in $(seq 1 100); do
+    grep -q "Wrote 0.005/" "$work/signal/log" 2>/dev/null && break
+    sleep 0.2
+done
+# The ranks of this run (descendants of $runner), not mpirun, which would kill them at once, and
+# not the solvers of other tests.
+descendants() { local c; for c in $(pgrep -P "$1"); do echo "$c"; descendants "$c"; done; }
+for pid in $(descendants "$runner"); do
+    [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = wcsphSolver ] && kill -TERM "$pid" || true
+done
+wait "$runner" || true
+stopped=$(grep -a -o 'Signal 15 received: wrote the state at t = [0-9.e-]* s to [0-9.e-]*/' "$work/signal/log" | sed 's/.* to //; s/\/$//' || true)
+[ -n "$stopped" ] || { tail -5 "$work/signal/log"; fail "SIGTERM: no state written"; }
+[ -f "$work/signal/$stopped/particles.pvtp" ] && [ -f "$work/signal/$stopped/particles_1.vtp" ] ||
+    fail "SIGTERM: $stopped/ is not a complete parallel time directory"
+if ls -a "$work/signal" | grep -q '\.tmp-'; then fail "SIGTERM: a staging directory was left"; fi
+/usr/bin/python3 "$here/compare.py" "$work/signal/$stopped/particles.pvtp" "$work/signal/$stopped/particles.pvtp" 0 0 0 >/dev/null ||
+    fail "SIGTERM: $stopped/particles.pvtp cannot be read"
+ok "SIGTERM to the ranks: the state at t = $stopped written whole"
+echo "$passed passed, 0 failed"
