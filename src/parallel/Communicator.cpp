@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "Communicator.hpp"
 
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -86,6 +87,27 @@ std::optional<std::string> Communicator::first(const std::optional<std::string>&
 
 void Communicator::barrier() const {
     MPI_Barrier(comm_);
+}
+
+std::vector<std::byte> Communicator::gatherOnMaster(const std::vector<std::byte>& mine) const {
+    // Decided on every rank alike, so that all throw or none.
+    if (sum(static_cast<std::int64_t>(mine.size())) > std::numeric_limits<int>::max()) {
+        throw std::length_error("gathering the particles on rank 0 for the function objects: "
+                                "over 2 GB; run them afterwards with postProcess");
+    }
+    const int count = static_cast<int>(mine.size());
+    std::vector<int> counts(isMaster() ? static_cast<std::size_t>(size_) : 0);
+    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm_);
+    std::vector<int> offsets(counts.size(), 0);
+    std::size_t total = 0;
+    for (std::size_t r = 0; r < counts.size(); ++r) {
+        offsets[r] = static_cast<int>(total);
+        total += static_cast<std::size_t>(counts[r]);
+    }
+    std::vector<std::byte> all(total);
+    MPI_Gatherv(mine.data(), count, MPI_BYTE, all.data(), counts.data(), offsets.data(), MPI_BYTE,
+                0, comm_);
+    return all;
 }
 
 } // namespace sluice::parallel

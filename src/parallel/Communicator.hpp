@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sluice::parallel {
 
@@ -42,6 +43,9 @@ public:
     /// The text of the lowest rank that has one, on every rank; nothing when none has.
     std::optional<std::string> first(const std::optional<std::string>& text) const;
     void barrier() const;
+    /// Collective: every rank's bytes, one after the other in rank order, on rank 0 (empty on
+    /// the others).
+    std::vector<std::byte> gatherOnMaster(const std::vector<std::byte>& mine) const;
 
 private:
     MPI_Comm comm_;

@@ -8,6 +8,7 @@
 #include "core/Time.hpp"
 #include "postprocessing/FunctionObjectTypes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -76,6 +77,7 @@ FunctionObjects<Dim>::FunctionObjects(const core::Dictionary& functions, double 
         }
         Entry e;
         e.name = name;
+        e.type = type;
         e.object =
             Types::template create<FunctionObject<Dim>>(type, Setup<Dim>{d, regions, physics_});
         e.interval = d.template getOr<double>("writeInterval", 0.0, core::positive<double>());
@@ -197,6 +199,31 @@ void FunctionObjects<Dim>::failIfNotWritten(const Entry& e, std::size_t q) {
         throw core::OutputError("cannot write " + e.paths[q].string() +
                                 ": the disk is full or a file size limit was reached");
     }
+}
+
+template <int Dim>
+bool FunctionObjects<Dim>::due(double t, bool force) const {
+    return std::any_of(entries_.begin(), entries_.end(), [&](const Entry& e) {
+        return force || e.interval <= 0.0 || intervalIndex(t, e.interval) > e.lastIndex;
+    });
+}
+
+template <int Dim>
+void FunctionObjects<Dim>::skip(double t, bool force) {
+    for (auto& e : entries_) {
+        if (!force && e.interval > 0.0) {
+            e.lastIndex = std::max(e.lastIndex, intervalIndex(t, e.interval));
+        }
+    }
+}
+
+template <int Dim>
+std::vector<std::pair<std::string, std::string>> FunctionObjects<Dim>::types() const {
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const auto& e : entries_) {
+        out.emplace_back(e.name, e.type);
+    }
+    return out;
 }
 
 template <int Dim>

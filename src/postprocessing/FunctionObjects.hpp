@@ -57,12 +57,20 @@ public:
     bool empty() const { return entries_.empty(); }
     /// Evaluates the objects due at time t and appends their rows (flushed).
     void execute(double t, const particles::ParticleSet<Dim>& set, bool force = false);
+    /// Whether an object is due at time t (execute() would evaluate it).
+    bool due(double t, bool force = false) const;
+    /// What execute() does to the schedule, evaluating nothing: the other ranks of a parallel
+    /// run, whose rank 0 evaluates the objects on every rank's particles.
+    void skip(double t, bool force = false);
+    /// The type of each object, for a solver that cannot give what one needs.
+    std::vector<std::pair<std::string, std::string>> types() const;
     /// The mass of the fluid particles removed since t = 0 (solvers/common/Outflow.hpp).
     void setRemovedMass(double mass) { removedMass_ = mass; }
 
 private:
     struct Entry {
         std::string name;
+        std::string type;
         std::unique_ptr<FunctionObject<Dim>> object;
         double interval = 0.0;  ///< 0: every step
         long lastIndex = 0;     ///< floor(t / interval) of the last evaluation

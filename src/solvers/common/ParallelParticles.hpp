@@ -117,6 +117,49 @@ public:
         halo_.refresh(fields...);
     }
 
+    /// Collective: every rank's owned particles, in rank order, in `all` on rank 0 (the
+    /// others' `all` is left empty).
+    void gatherOnMaster(const Set& set, Set& all) const {
+        std::vector<std::size_t> mine(owned_);
+        for (std::size_t i = 0; i < owned_; ++i) {
+            mine[i] = i;
+        }
+        std::vector<std::byte> bytes;
+        parallel::pack(mine, bytes, set.position, set.velocity, set.density, set.pressure, set.mass,
+                       set.kind, set.id);
+        const std::vector<std::byte> in = comm_.gatherOnMaster(bytes);
+        all.resize(0);
+        if (comm_.isMaster()) {
+            all.resize(in.size() / recordBytes);
+            parallel::unpack(in, 0, all.position, all.velocity, all.density, all.pressure, all.mass,
+                             all.kind, all.id);
+        }
+    }
+
+    /// The function objects (postprocessing/FunctionObjects.hpp) of a parallel run at time t:
+    /// when one is due, rank 0 evaluates it on every rank's particles and writes its rows; the
+    /// other ranks keep the schedule. A failure (a full disk) is an OutputError on every rank.
+    template <class Functions>
+    void executeFunctions(Functions& functions, double t, const Set& set, bool force = false) {
+        if (!functions.due(t, force)) {
+            return;
+        }
+        gatherOnMaster(set, gathered_);
+        std::optional<std::string> failure;
+        if (comm_.isMaster()) {
+            try {
+                functions.execute(t, gathered_, force);
+            } catch (const std::exception& e) {
+                failure = e.what();
+            }
+        } else {
+            functions.skip(t, force);
+        }
+        if (const auto message = comm_.first(failure)) {
+            throw core::OutputError(*message);
+        }
+    }
+
     /// A rank's report (over its owned fluid particles, `fluid` of them) made the run's.
     StepReport combine(const StepReport& mine, std::size_t fluid) const {
         StepReport r = mine;
@@ -175,6 +218,10 @@ private:
     DecomposeSettings settings_;
     parallel::Decomposition decomposition_;
     parallel::Halo<Dim> halo_;
+    Set gathered_; ///< rank 0: every rank's particles, for the function objects
+    static constexpr std::size_t recordBytes =
+        parallel::recordBytes<typename Set::Vec, typename Set::Vec, double, double, double,
+                              std::int32_t, std::int64_t>();
     particles::GatherBuffer buffer_;
     double width_;
     std::optional<particles::PeriodicDomain<Dim>> domain_;

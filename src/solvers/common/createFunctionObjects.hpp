@@ -9,6 +9,7 @@
 #include "io/FluidProperties.hpp"
 #include "postprocessing/FunctionObjects.hpp"
 #include "solvers/common/CaseSetup.hpp"
+#include "solvers/common/ParallelParticles.hpp"
 
 #include <memory>
 
@@ -41,7 +42,7 @@ createFunctionObjects(const CaseData<Dim>& data, const Kernel& W,
     if (functions->empty()) {
         return nullptr;
     }
-    if (!data.checkOnly) {
+    if (!data.checkOnly && writesCaseFiles(data.parallel)) {
         functions->open(data.caseDir, data.start.time, data.restarted);
     }
     return functions;

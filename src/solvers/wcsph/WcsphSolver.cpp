@@ -92,7 +92,7 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
         functions_->setRemovedMass(outflow_.totals().mass);
     }
     if (functions_ && (!data.restarted || data.postProcess)) {
-        functions_->execute(time_, set_, true); // the start time's row
+        executeFunctions(true); // the start time's row
     }
 }
 
@@ -126,7 +126,14 @@ void WcsphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
         solvers::failAtKey(sph, "viscosity", "solution", "implicit viscosity" + notYet);
     }
     if (sph.dictionary && sph.dictionary->has("functions")) {
-        sph.dictionary->failWith("functions", "function objects" + notYet);
+        const auto functions = sph.section("functions");
+        for (const auto& name : functions.keys()) {
+            const auto d = functions.subDict(name);
+            if (d.template getOr<std::string>("type", "") == "forces") {
+                d.failWith("type", "the forces function object" + notYet + " (postProcess -func " +
+                                       name + " evaluates it afterwards)");
+            }
+        }
     }
     if (models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
                                            data.start.extras.regions)) {
@@ -374,7 +381,7 @@ void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
         advanceArkode(dt, newTime);
         removeEscapedParticles();
         if (functions_) {
-            functions_->execute(time_, set_);
+            executeFunctions();
         }
         return;
     }
@@ -404,7 +411,16 @@ void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
     time_ = newTime;
     removeEscapedParticles();
     if (functions_) {
-        functions_->execute(time_, set_);
+        executeFunctions();
+    }
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::executeFunctions(bool force) {
+    if (parallel_) {
+        parallel_->executeFunctions(*functions_, time_, set_, force);
+    } else {
+        functions_->execute(time_, set_, force);
     }
 }
 

@@ -110,6 +110,8 @@ private:
     /// How the walls enter the implicit viscous step.
     typename solvers::ImplicitViscosity<Dim>::WallVelocity viscousWalls() const;
     void removeEscapedParticles(); ///< those that left the allowed region (Outflow.hpp)
+    /// The function objects due now: serially, or by rank 0 on every rank's particles.
+    void executeFunctions(bool force = false);
     /// Neighbour b's term in dv_a/dt as the last computeAcceleration had it (forces).
     typename postprocessing::Physics<Dim>::PairAcceleration pairAcceleration(std::size_t a,
                                                                              std::size_t b) const;

@@ -6,9 +6,10 @@
 # id, to round-off (bounds: 1e-13 m, 1e-11 m/s, 1e-10 of the largest pressure; measured when
 # written: 1.7e-16 m, 4.9e-14 m/s, 1.8e-13 on the dam break); the same bits twice on 3 ranks;
 # restarts that change the number of ranks (2 -> 3, 2 -> serial, serial -> 4) give the same
-# answer; particles migrate between ranks; a case with bad input fails once, from rank 0, with
-# exit status 1; what does not run in parallel yet is refused at its key; SIGTERM to the ranks
-# writes the state as a complete parallel time directory.
+# answer; particles migrate between ranks; the function objects (surge front, column gauge,
+# summary, probes, wall pressure) write the serial run's rows; a case with bad input fails once,
+# from rank 0, with exit status 1; what does not run in parallel yet is refused at its key;
+# SIGTERM to the ranks writes the state as a complete parallel time directory.
 set -euo pipefail
 src="${SLUICE_DIR:?}"
 here="$(dirname "$(readlink -f "$0")")"
@@ -91,6 +92,33 @@ cp -r "$work/tgSerial" "$work/tg3"
 mpi 3 "$work/tg3" log || { tail -5 "$work/tg3/log"; fail "the Taylor-Green box on 3 ranks"; }
 same "$work/tgSerial/0.02/particles.vtp" "$work/tg3/0.02/particles.pvtp" "periodic Taylor-Green with shifting, 3 ranks against serial"
 
+# --- function objects: rank 0 evaluates them on every rank's particles -----------------------
+cp -r "$src/tutorials/wcsph/damBreak2D" "$work/foSerial"
+(cd "$work/foSerial" && ./Allclean >/dev/null && particleGen >/dev/null)
+sed -i "s/^  endTime: .*/  endTime: 0.03/" "$work/foSerial/system/sphDict"
+cat >> "$work/foSerial/system/sphDict" <<'YAML'
+  run:
+    type: summary
+    writeInterval: 0.002
+  sensors:
+    type: probes
+    fields: [pressure, velocity, density]
+    points: [[0.02, 0.01], [0.05, 0.02], [0.1, 0.005]]
+    writeInterval: 0.002
+  wall:
+    type: wallPressure
+    points: [[0.03, 0]]
+    normal: [0, 1]
+    radius: 0.005
+YAML
+cp -r "$work/foSerial" "$work/fo3"
+(cd "$work/foSerial" && wcsphSolver > log 2>&1) || fail "the serial dam break with function objects"
+mpi 3 "$work/fo3" log || { tail -5 "$work/fo3/log"; fail "function objects on 3 ranks"; }
+out=$(/usr/bin/python3 "$here/compareRows.py" "$work/foSerial/postProcessing" "$work/fo3/postProcessing" 1e-10) ||
+    { echo "$out"; fail "function objects on 3 ranks: other rows than serial"; }
+ok "function objects on 3 ranks give the serial rows (front, column, summary, probes, wallPressure every step):"
+echo "$out" | sed 's/^/       /'
+
 # --- bad input, and what does not run in parallel yet -----------------------------------------
 cp -r "$work/serial" "$work/broken" && rm -rf "$work/broken"/0.0*
 sed -i "s/^  endTime: .*/  endTime: -1/" "$work/broken/system/sphDict"
@@ -101,12 +129,12 @@ mpi 2 "$work/broken" log || status=$?
 grep -q "endTime" "$work/broken/log" || fail "bad input: the message does not name endTime"
 ok "bad input on 2 ranks: exit 1, one message: $(grep '^Error' "$work/broken/log" | head -c 120)"
 cp -r "$work/serial" "$work/functions" && rm -rf "$work/functions"/0.0*
-printf 'functions:\n  run:\n    type: summary\n' >> "$work/functions/system/sphDict"
+printf 'functions:\n  floor:\n    type: forces\n    region: tank\n' >> "$work/functions/system/sphDict"
 status=0
 mpi 2 "$work/functions" log || status=$?
-[ "$status" = 1 ] && grep -q "key 'functions'.*not yet available in a parallel run" "$work/functions/log" ||
-    { cat "$work/functions/log"; fail "function objects were not refused in parallel"; }
-ok "function objects refused in parallel at their key"
+[ "$status" = 1 ] && grep -q "key 'functions.floor.type'.*not yet available in a parallel run" "$work/functions/log" ||
+    { cat "$work/functions/log"; fail "the forces function object was not refused in parallel"; }
+ok "forces refused in parallel at its key"
 status=0
 (cd "$work/functions" && timeout 60 mpirun --oversubscribe -np 2 iisphSolver -parallel > log.iisph 2>&1) || status=$?
 [ "$status" = 1 ] && grep -q "does not run in parallel yet" "$work/functions/log.iisph" ||
