@@ -65,4 +65,5 @@ set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorial
 # are (--oversubscribe), so the test claims two processors.
 add_test(NAME parallel.wcsphAgainstSerial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run.sh)
 set_tests_properties(parallel.wcsphAgainstSerial PROPERTIES LABELS parallel
-                     ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 PROCESSORS 2)
+                     ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 PROCESSORS 2
+                     RESOURCE_LOCK xvfb)

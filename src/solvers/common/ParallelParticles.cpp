@@ -12,7 +12,10 @@ DecomposeSettings DecomposeSettings::read(const std::filesystem::path& caseDir) 
         return s;
     }
     const auto dict = core::Dictionary::fromFile(file);
-    dict.warnUnknownKeys({"method", "maxImbalance"});
+    dict.warnUnknownKeys({"method", "maxImbalance", "numberOfSubdomains"});
+    if (dict.has("numberOfSubdomains")) {
+        s.subdomains = dict.get<int>("numberOfSubdomains", core::positive<int>());
+    }
     s.method = dict.getChoiceOr("method", {"rcb", "rib", "hsfc"}, s.method);
     s.maxImbalance =
         dict.getOr<double>("maxImbalance", s.maxImbalance,

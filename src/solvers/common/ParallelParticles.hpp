@@ -16,7 +16,9 @@
 // system/decomposeDict (optional; every key has a default):
 //   method: rcb          # rcb | rib | hsfc (Zoltan's geometric partitioners)
 //   maxImbalance: 1.1    # the largest rank's particles over the mean that triggers new cuts
+//   numberOfSubdomains: 4  # the ranks runParallel starts; a run on another number warns
 
+#include "core/Log.hpp"
 #include "core/OutputError.hpp"
 #include "core/Strings.hpp"
 #include "core/Time.hpp"
@@ -48,6 +50,8 @@ inline bool writesCaseFiles(bool parallel) {
 struct DecomposeSettings {
     std::string method = "rcb";
     double maxImbalance = 1.1;
+    /// How many ranks etc/RunFunctions' runParallel starts (the solver runs on mpirun's).
+    std::optional<int> subdomains;
     std::string file; ///< the file read, or "" for the defaults
 
     /// <caseDir>/system/decomposeDict, or the defaults when it does not exist.
@@ -64,7 +68,14 @@ public:
         : settings_(settings)
         , decomposition_(comm_, Dim, settings.method)
         , width_(haloWidth)
-        , domain_(std::move(domain)) {}
+        , domain_(std::move(domain)) {
+        if (settings.subdomains && *settings.subdomains != comm_.size() && comm_.isMaster()) {
+            core::warning(settings.file + ": numberOfSubdomains is " +
+                          std::to_string(*settings.subdomains) + ", the run has " +
+                          std::to_string(comm_.size()) + " ranks: the case is decomposed for " +
+                          std::to_string(comm_.size()));
+        }
+    }
 
     const parallel::Communicator& communicator() const { return comm_; }
     std::size_t owned() const { return owned_; }

@@ -9,7 +9,8 @@
 # answer; particles migrate between ranks; the function objects (surge front, column gauge,
 # summary, probes, wall pressure) write the serial run's rows; a case with bad input fails once,
 # from rank 0, with exit status 1; what does not run in parallel yet is refused at its key;
-# SIGTERM to the ranks writes the state as a complete parallel time directory.
+# SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
+# the .pvd of a parallel run (Xvfb: the test takes the xvfb lock).
 set -euo pipefail
 src="${SLUICE_DIR:?}"
 here="$(dirname "$(readlink -f "$0")")"
@@ -118,6 +119,22 @@ out=$(/usr/bin/python3 "$here/compareRows.py" "$work/foSerial/postProcessing" "$
     { echo "$out"; fail "function objects on 3 ranks: other rows than serial"; }
 ok "function objects on 3 ranks give the serial rows (front, column, summary, probes, wallPressure every step):"
 echo "$out" | sed 's/^/       /'
+
+# --- ParaView opens a parallel run's .pvd: every particle at every time ------------------------
+cat > "$work/openInParaView.py" <<'PY'
+import sys
+from paraview import simple
+reader = simple.OpenDataFile(sys.argv[1])
+times = list(reader.TimestepValues)
+counts = []
+for t in times:
+    reader.UpdatePipeline(t)
+    counts.append(reader.GetDataInformation().GetNumberOfPoints())
+print("times", " ".join(f"{t:g}" for t in times), "points", " ".join(str(c) for c in counts))
+PY
+out=$(timeout 300 "$src/etc/paraview/pvpython" "$work/openInParaView.py" "$work/np3/np3.pvd" 2>&1 | tail -1)
+[ "$out" = "times 0 0.005 0.01 points 4658 4658 4658" ] || fail "ParaView on the 3 ranks' .pvd: $out"
+ok "ParaView opens the 3 ranks' .pvd (0/particles.vtp, then 0.005/ and 0.01/particles.pvtp): $out"
 
 # --- bad input, and what does not run in parallel yet -----------------------------------------
 cp -r "$work/serial" "$work/broken" && rm -rf "$work/broken"/0.0*

@@ -33,6 +33,24 @@ status=$?
 check "runApplication returns the application's status" '[ "$status" = 3 ]'
 check "getApplication reads the solver" 'mkdir -p system && echo "solver: iisph" > system/sphDict && [ "$(getApplication)" = iisphSolver ]'
 
+# runParallel: OpenFOAM's, mpirun -np N <app> -parallel, N from -np or decomposeDict's
+# numberOfSubdomains (else 2), into log.<app> as runApplication, each rank given cores / N
+# OpenMP threads (at least 1).
+cat >"$work/rankApp" <<'APP'
+#!/usr/bin/env bash
+echo "rank ${OMPI_COMM_WORLD_RANK:-?} of ${OMPI_COMM_WORLD_SIZE:-?}, threads ${OMP_NUM_THREADS:-unset}, arguments $*"
+APP
+chmod +x "$work/rankApp"
+printf 'method: rcb\nnumberOfSubdomains: 3\n' > system/decomposeDict
+(unset OMP_NUM_THREADS; runParallel "$work/rankApp" extra >/dev/null 2>&1)
+check "runParallel runs numberOfSubdomains ranks with -parallel" '[ "$(grep -c "of 3, .*arguments -parallel extra" log.rankApp)" = 3 ]'
+check "runParallel gives each rank at least one thread" 'grep -q "threads [1-9]" log.rankApp && ! grep -q "threads unset" log.rankApp'
+out=$(runParallel "$work/rankApp")
+check "runParallel refuses a second run while log.rankApp exists" '[[ "$out" == *"already run"* ]]'
+runParallel -np 2 -s two "$work/rankApp" >/dev/null 2>&1
+check "runParallel -np 2 -s two writes log.rankApp.two from 2 ranks" '[ "$(grep -c "of 2," log.rankApp.two)" = 2 ]'
+rm system/decomposeDict
+
 # OpenMP's waiting (etc/config.sh/openmp): 300 spins from etc/bashrc and etc/RunFunctions,
 # unless the user chose GOMP_SPINCOUNT or OMP_WAIT_POLICY.
 spinsAfter() { # spinsAfter <file> [VAR=value]: GOMP_SPINCOUNT after sourcing <file>
