@@ -64,6 +64,9 @@ set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorial
 # Parallel runs on MPI ranks (label parallel): up to 4 ranks of one thread on the cores there
 # are (--oversubscribe), so the test claims two processors.
 add_test(NAME parallel.wcsphAgainstSerial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/run.sh)
+add_test(NAME parallel.iisphAgainstSerial COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/parallel/iisph.sh)
+set_tests_properties(parallel.iisphAgainstSerial PROPERTIES LABELS parallel
+                     ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 PROCESSORS 2)
 set_tests_properties(parallel.wcsphAgainstSerial PROPERTIES LABELS parallel
                      ENVIRONMENT "${SLUICE_TEST_ENV}" TIMEOUT 600 PROCESSORS 2
                      RESOURCE_LOCK xvfb)

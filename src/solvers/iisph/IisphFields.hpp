@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include <functional>
+#include <limits>
 #include <vector>
 
 namespace sluice::iisph {
@@ -32,6 +34,29 @@ struct IisphFields {
         pressureAcceleration.assign(n, Vec::Zero());
         nextPressure.assign(n, 0.0);
     }
+};
+
+/// What a parallel run's stages do beside the serial ones (solvers/common/ParallelParticles.hpp):
+/// the rows of the owned particles only, the ghosts' values from their owners after a stage
+/// that forms them from neighbours, and sums over the ranks. Serially: all rows, nothing else.
+template <int Dim>
+struct RankExchange {
+    std::size_t owned = std::numeric_limits<std::size_t>::max(); ///< the rows this rank sums
+    std::function<void(std::vector<double>&)> refreshScalars;
+    std::function<void(std::vector<Eigen::Matrix<double, Dim, 1>>&)> refreshVectors;
+    std::function<double(double)> sum; ///< over the ranks
+
+    void refresh(std::vector<double>& v) const {
+        if (refreshScalars) {
+            refreshScalars(v);
+        }
+    }
+    void refresh(std::vector<Eigen::Matrix<double, Dim, 1>>& v) const {
+        if (refreshVectors) {
+            refreshVectors(v);
+        }
+    }
+    double total(double x) const { return sum ? sum(x) : x; }
 };
 
 } // namespace sluice::iisph

@@ -32,7 +32,9 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
               solvers::verletSkin<Dim>(data.sph, W_.supportRadius(), defaultSkin))
     , domain_(solvers::periodicDomain<Dim>(data.sph))
     , outflow_(set_, data.start.time, data.start.extras, W_.supportRadius(), domain_,
-               data.restarted, data.checkOnly ? std::filesystem::path() : data.caseDir)
+               data.restarted,
+               data.checkOnly || !solvers::writesCaseFiles(data.parallel) ? std::filesystem::path()
+                                                                          : data.caseDir)
     , leaks_(W_, data.particleSpacing)
     , viscosity_(solvers::createViscosity(data, W_))
     , gravity_(data.fluid.gravity.template head<Dim>())
@@ -47,6 +49,11 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     set_.shrinkToFit(); // a set made by add() holds up to twice its size
     const auto& sph = data.sph;
     refuseCombinations(sph);
+    if (data.parallel) {
+        refuseInParallel(data);
+        parallel_ = std::make_unique<solvers::ParallelParticles<Dim>>(
+            solvers::DecomposeSettings::read(data.caseDir), search_.radius(), domain_);
+    }
     implicitViscosity_ = solvers::ImplicitViscosity<Dim>::fromDict(sph, data.start.extras,
                                                                    data.restarted, set_.size());
     shifting_ = models::createShifting(sph.section("particleShifting"));
@@ -61,9 +68,14 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     fields_.pressureGradient = models::SymmetricPressureGradient::forLattice<Dim>(
         W_, dx_, data.sph.kernel.latticeCorrection);
     viscousVelocity_.assign(n, Vec::Zero());
-    fluidCount_ = solvers::fluidCount(set_);
     setIncompressibleMasses();
     sigma_ = latticeKernelSum() * std::pow(dx_, Dim);
+    if (parallel_) {
+        parallel_->distribute(set_);
+        fields_.resize(set_.size());
+        viscousVelocity_.assign(set_.size(), Vec::Zero());
+    }
+    countParticles();
     writeBanner(log, data);
     motions_ = models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
                                                   data.start.extras.regions);
@@ -77,17 +89,101 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
         // (setIncompressibleMasses cleared it: the start row of a run gave half the fluid's
         // weight on the floor) and no-slip velocity, from this state and in its order, the
         // fluid's fields unchanged. The first step lists anew, as after a write.
-        search_.findNeighbours(set_.position, set_.kind);
-        computePairKernels(set_, search_, W_, pairKernels_);
+        if (parallel_) {
+            updateNeighbours(); // with the ghosts, and their pair kernels
+        } else {
+            search_.findNeighbours(set_.position, set_.kind);
+            computePairKernels(set_, search_, W_, pairKernels_);
+        }
         if (motions_) {
             motions_->acceleration(set_, time_, wallAcceleration_);
         }
         iisph::prepareWallExtrapolation(set_, search_, pairKernels_, gravity_, walls_,
                                         motions_ ? &wallAcceleration_ : nullptr);
         iisph::extrapolateWallPressure(set_, search_, pairKernels_, walls_, set_.pressure);
+        rankExchange().refresh(set_.pressure);
         computeNonPressureAcceleration();
         wroteState_ = true;
-        functions_->execute(time_, set_, true); // the start time's row
+        executeFunctions(true); // the start time's row
+    }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& data) {
+    // What the parallel run does not do yet (issue 16): each named at its key.
+    const auto& sph = data.sph;
+    const std::string notYet = " is not yet available in a parallel run (-parallel); run the "
+                               "case serially, or without it";
+    if (sph.viscosity.solution == "implicit") {
+        solvers::failAtKey(sph, "viscosity", "solution", "implicit viscosity" + notYet);
+    }
+    if (!sph.pressureSolver.freeSurface) {
+        solvers::failAtKey(sph, "pressureSolver", "freeSurface",
+                           "the projection of a box without a free surface" + notYet);
+    }
+    if (sph.dictionary && sph.dictionary->has("functions")) {
+        const auto functions = sph.section("functions");
+        for (const auto& name : functions.keys()) {
+            const auto d = functions.subDict(name);
+            if (d.template getOr<std::string>("type", "") == "forces") {
+                d.failWith("type", "the forces function object" + notYet + " (postProcess -func " +
+                                       name + " evaluates it afterwards)");
+            }
+        }
+    }
+    if (models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
+                                           data.start.extras.regions)) {
+        throw core::InputError((data.caseDir / "system" / "particleDict").string(), 0, "motion",
+                               "moving walls" + notYet);
+    }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::countParticles() {
+    const std::size_t owned = ownedCount();
+    std::size_t fluid = solvers::fluidCount(set_, owned);
+    std::size_t all = owned;
+    if (parallel_) {
+        const auto& comm = parallel_->communicator();
+        fluid = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(fluid)));
+        all = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(all)));
+    }
+    fluidCount_ = fluid;
+    particleCount_ = all;
+}
+
+template <int Dim, class Kernel>
+RankExchange<Dim> IisphSolver<Dim, Kernel>::rankExchange() const {
+    RankExchange<Dim> x;
+    if (!parallel_) {
+        return x;
+    }
+    const solvers::ParallelParticles<Dim>* p = parallel_.get();
+    x.owned = p->owned();
+    x.refreshScalars = [p](std::vector<double>& v) { p->refresh(v); };
+    x.refreshVectors = [p](std::vector<Vec>& v) { p->refresh(v); };
+    x.sum = [p](double value) { return p->communicator().sum(value); };
+    return x;
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::executeFunctions(bool force) {
+    if (parallel_) {
+        parallel_->executeFunctions(*functions_, time_, set_, force);
+    } else {
+        functions_->execute(time_, set_, force);
+    }
+}
+
+template <int Dim, class Kernel>
+void IisphSolver<Dim, Kernel>::writeState(const fs::path& caseDir, double time,
+                                          const particles::ParticleSet<Dim>& set, std::size_t owned,
+                                          const io::Extras& extras) const {
+    if (parallel_) {
+        solvers::writeParallelTimeDirectory<Dim>(parallel_->communicator(), caseDir, time, set,
+                                                 owned, dx_, extras);
+    } else {
+        io::writeTimeDirectory<Dim>(caseDir, time, set, dx_, extras);
     }
 }
 
@@ -187,7 +283,7 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
                                            const solvers::CaseData<Dim>& data) const {
     const auto& sph = data.sph;
-    const std::size_t n = set_.size();
+    const std::size_t n = particleCount_;
     const double mass = rho0_ * std::pow(dx_, Dim);
     log << "IISPH, " << Dim << "D: " << fluidCount_ << " fluid and " << n - fluidCount_
         << " wall particles (adami walls), dx = " << core::formatNumber(dx_) << " m\n"
@@ -218,6 +314,9 @@ void IisphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
         << sph.viscosity.solution << ", time step " << core::formatNumber(courant_)
         << " h / max|v|, at most " << core::formatNumber(maxDeltaT_) << " s\n";
     log << "  " << outflow_.describe() << "\n";
+    if (parallel_) {
+        log << "  parallel: " << parallel_->describe() << "\n";
+    }
     if (data.restarted) {
         log << "  restarted from " << data.startFile.string()
             << " at t = " << core::formatNumber(time_) << " s\n";
@@ -241,6 +340,9 @@ std::vector<solvers::TimeStepCriterion> IisphSolver<Dim, Kernel>::timeStepCriter
         }
     }
     // doc/theory.md §8.5: the velocity CFL, the explicit-viscous limit, maxDeltaT.
+    if (parallel_) {
+        maxSpeed2 = parallel_->communicator().max(maxSpeed2);
+    }
     const double velocity =
         maxSpeed2 > 0.0 ? courant_ * h_ / std::sqrt(maxSpeed2) : std::numeric_limits<double>::max();
     return {{"velocity", velocity, "courantNumber h / max|v|"},
@@ -276,12 +378,23 @@ void IisphSolver<Dim, Kernel>::advance(double dt, double newTime) {
     time_ = newTime;
     removeEscapedParticles();
     if (functions_) {
-        functions_->execute(time_, set_);
+        executeFunctions();
     }
 }
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::removeEscapedParticles() {
+    if (parallel_) {
+        const auto leaving = parallel_->communicator().sum(
+            static_cast<std::int64_t>(outflow_.escaping(set_, ownedCount())));
+        if (leaving > 0) {
+            throw solvers::CollectiveError(
+                std::to_string(leaving) + " fluid particle(s) left the allowed region (" +
+                outflow_.describe() +
+                "); removing particles is not yet available in a parallel run (-parallel)");
+        }
+        return;
+    }
     const auto kept = outflow_.remove(set_, time_);
     if (!kept) {
         return;
@@ -308,7 +421,21 @@ void IisphSolver<Dim, Kernel>::updateNeighbours() {
     // state was written: a restart from it lists again, so the run lists again too. Otherwise
     // keep the particles in cell order (the pressures, the warm start, move with them), then
     // list the neighbours. Their kernels are evaluated once per step (PairKernels.hpp).
-    if (wroteState_ || !search_.listsHold(set_.position)) {
+    const bool hold = !wroteState_ && search_.listsHold(set_.position);
+    if (parallel_ && parallel_->communicator().any(!hold)) {
+        // The owned particles to their ranks, in cell order there, then the ghosts after them:
+        // only the owned particles get lists (doc/parallel.md).
+        wroteState_ = false;
+        parallel_->migrate(set_);
+        search_.build(set_.position);
+        set_.reorder(search_.cellOrder(), gather_);
+        parallel_->appendGhosts(set_);
+        search_.build(set_.position);
+        search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
+        fields_.resize(set_.size());
+        viscousVelocity_.resize(set_.size(), Vec::Zero());
+        countParticles();
+    } else if (!parallel_ && !hold) {
         wroteState_ = false;
         search_.build(set_.position);
         set_.reorder(search_.cellOrder(), gather_);
@@ -325,6 +452,7 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::computeDensity() {
     const solvers::StageTimer timer(stageTimes_.density);
     iisph::computeDensity(set_, search_, W_, sigma_);
+    rankExchange().refresh(set_.density);
     // The wall weights' sums and gravity terms, which need this density.
     if (motions_) {
         motions_->acceleration(set_, time_, wallAcceleration_);
@@ -353,7 +481,7 @@ void IisphSolver<Dim, Kernel>::computeNonPressureAcceleration() {
                 [&](const auto& viscosity, const auto& rows) {
                     iisph::nonPressureAcceleration(
                         set_, search_, pairKernels_, walls_, W_, viscosity, shifting, shiftScratch_,
-                        rows, gravity_, viscousVelocity_, fields_.advectedVelocity);
+                        rows, gravity_, viscousVelocity_, fields_.advectedVelocity, rankExchange());
                 });
         },
         shifting_);
@@ -374,7 +502,7 @@ void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
         return;
     }
     lastSolve_ = iisph::pressureSolve(set_, search_, pairKernels_, walls_, dt, sigma_, rho0_,
-                                      fluidCount_, pressureSettings_, fields_);
+                                      fluidCount_, pressureSettings_, fields_, rankExchange());
     if (lastSolve_.relaxation < pressureSettings_.relaxation) {
         *log_ << "Warning: t = " << core::formatNumber(time_)
               << " s: the pressure solve diverged with relaxation "
@@ -389,7 +517,7 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::integration(double dt) {
     {
         const solvers::StageTimer timer(stageTimes_.integration);
-        iisph::updateVelocity(set_, search_, pairKernels_, walls_, dt, fields_);
+        iisph::updateVelocity(set_, search_, pairKernels_, walls_, dt, fields_, rankExchange());
     }
     if (implicitViscosity_) {
         solveViscosity(dt);
@@ -411,13 +539,18 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::shiftParticles(double dt) {
     const solvers::StageTimer timer(stageTimes_.integration);
     // No sound speed: the shift's Mach number is the step's reach, U_max dt / (2h).
-    const double maxSpeed = solvers::fluidReport(set_, rho0_).maxSpeed;
+    double maxSpeed =
+        solvers::fluidReport(set_, rho0_, solvers::DensityError::absolute, ownedCount()).maxSpeed;
+    if (parallel_) {
+        maxSpeed = parallel_->communicator().max(maxSpeed);
+    }
     // The shifts of the sums computeNonPressureAcceleration formed at these positions.
     std::visit(
         [&](const auto& s) {
             s.move(set_, W_.h(), dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
         },
         shifting_);
+    rankExchange().refresh(set_.position); // a ghost's own sums lack the neighbours beyond it
 }
 
 template <int Dim, class Kernel>
@@ -453,11 +586,17 @@ void IisphSolver<Dim, Kernel>::solveViscosity(double dt) {
 
 template <int Dim, class Kernel>
 solvers::StepReport IisphSolver<Dim, Kernel>::report() const {
-    auto r = solvers::fluidReport(set_, rho0_, solvers::DensityError::compression);
+    auto r = solvers::fluidReport(set_, rho0_, solvers::DensityError::compression, ownedCount());
+    if (parallel_) {
+        r = parallel_->combine(r, solvers::fluidCount(set_, ownedCount()));
+    }
     char extra[96];
     std::snprintf(extra, sizeof extra, "  pressureIterations = %d  solverDensityError = %.2g %%",
                   lastSolve_.iterations, 100.0 * lastSolve_.densityError);
     r.extra = extra;
+    if (parallel_) {
+        r.extra += parallel_->logFields();
+    }
     if (!lastSolve_.converged) {
         r.warnings.push_back({"pressure solve not converged",
                               "the pressure solve stopped after " +
@@ -478,10 +617,10 @@ solvers::StepReport IisphSolver<Dim, Kernel>::report() const {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
     wroteState_ = true;
-    io::writeTimeDirectory<Dim>(
-        caseDir, time_, set_, dx_,
-        extras(set_, implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{},
-               outflow_.totals()));
+    writeState(caseDir, time_, set_, ownedCount(),
+               extras(set_,
+                      implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{},
+                      outflow_.totals()));
 }
 
 template <int Dim, class Kernel>
@@ -503,6 +642,7 @@ IisphSolver<Dim, Kernel>::extras(const particles::ParticleSet<Dim>& set,
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::keepGoodState() {
     goodSet_ = set_;
+    goodOwned_ = ownedCount();
     goodTime_ = time_;
     if (implicitViscosity_) {
         goodViscousChange_ = implicitViscosity_->lastChange();
@@ -512,8 +652,8 @@ void IisphSolver<Dim, Kernel>::keepGoodState() {
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
-    io::writeTimeDirectory<Dim>(caseDir, goodTime_, goodSet_, dx_,
-                                extras(goodSet_, goodViscousChange_, goodRemoved_));
+    writeState(caseDir, goodTime_, goodSet_, goodOwned_,
+               extras(goodSet_, goodViscousChange_, goodRemoved_));
 }
 
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,

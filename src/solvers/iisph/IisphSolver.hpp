@@ -32,6 +32,7 @@
 #include "solvers/common/Diagnostics.hpp"
 #include "solvers/common/ImplicitViscosity.hpp"
 #include "solvers/common/Outflow.hpp"
+#include "solvers/common/ParallelParticles.hpp"
 #include "solvers/common/StepSolver.hpp"
 #include "solvers/iisph/IisphFields.hpp"
 #include "solvers/iisph/PairKernels.hpp"
@@ -53,7 +54,7 @@ public:
     IisphSolver(solvers::CaseData<Dim> data, std::ostream& log);
 
     double time() const override { return time_; }
-    std::size_t particleCount() const override { return set_.size(); }
+    std::size_t particleCount() const override { return particleCount_; }
     std::size_t fluidParticleCount() const override { return fluidCount_; }
     double particleSpacing() const override { return dx_; }
     double smoothingLength() const override { return h_; }
@@ -66,7 +67,11 @@ public:
     void keepGoodState() override;
     void writeGoodState(const std::filesystem::path& caseDir) const override;
     std::optional<std::string> diagnoseBlowUp() const override {
-        return solvers::diagnoseFluid(set_, rho0_, leaks_, search_);
+        const auto bad = solvers::diagnoseFluid(set_, rho0_, leaks_, search_);
+        return parallel_ ? parallel_->communicator().first(bad) : bad;
+    }
+    const parallel::Communicator* communicator() const override {
+        return parallel_ ? &parallel_->communicator() : nullptr;
     }
 
     // For tests and benchmarks.
@@ -90,6 +95,16 @@ public:
 private:
     // Set-up.
     static void refuseCombinations(const io::SphDict& sph);
+    static void refuseInParallel(const solvers::CaseData<Dim>& data);
+    void countParticles(); ///< particleCount_ and fluidCount_, over every rank
+    /// This rank's particles: all of them, or the owned ones of a parallel run.
+    std::size_t ownedCount() const { return parallel_ ? parallel_->owned() : set_.size(); }
+    /// The exchanges of a parallel run's stages (nothing serially).
+    RankExchange<Dim> rankExchange() const;
+    void executeFunctions(bool force = false);
+    void writeState(const std::filesystem::path& caseDir, double time,
+                    const particles::ParticleSet<Dim>& set, std::size_t owned,
+                    const io::Extras& extras) const;
     void setUpPressureSolve(const io::SphDict& sph, std::ostream& log);
     void setIncompressibleMasses();
     void writeBanner(std::ostream& log, const solvers::CaseData<Dim>& data) const;
@@ -120,6 +135,7 @@ private:
     WallExtrapolation walls_;
     std::vector<Vec> viscousVelocity_;
     particles::ParticleSet<Dim> goodSet_;
+    std::size_t goodOwned_ = 0;
     double goodTime_ = 0.0;
     std::vector<Vec> goodViscousChange_;
     typename solvers::Outflow<Dim>::Totals goodRemoved_;
@@ -158,6 +174,8 @@ private:
     void shiftParticles(double dt);
     std::vector<Vec> wallAcceleration_; ///< theirs, for Adami's pressure
     std::size_t fluidCount_ = 0;
+    std::size_t particleCount_ = 0;
+    std::unique_ptr<solvers::ParallelParticles<Dim>> parallel_; ///< -parallel
     long iterationsTotal_ = 0;
     StageTimes stageTimes_;
 };

@@ -19,10 +19,12 @@ namespace sluice::iisph {
 template <int Dim>
 void updateVelocity(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
                     const PairKernels<Dim>& k, const WallExtrapolation& walls, double dt,
-                    IisphFields<Dim>& f) {
+                    IisphFields<Dim>& f, const RankExchange<Dim>& ranks = {}) {
     // The pressures of the last sweep (the sweep's own a^p was that of the one before).
     extrapolateWallPressure(set, search, k, walls, set.pressure);
+    ranks.refresh(set.pressure);
     pressureAcceleration(set, search, k, set.pressure, f);
+    ranks.refresh(f.pressureAcceleration);
     const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {

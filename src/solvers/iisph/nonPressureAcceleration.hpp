@@ -14,6 +14,7 @@
 #include "models/boundary/AdamiWall.hpp"
 #include "models/corrections/ParticleShifting.hpp"
 #include "solvers/common/ImplicitViscosity.hpp"
+#include "solvers/iisph/IisphFields.hpp"
 #include "solvers/iisph/PairKernels.hpp"
 #include "solvers/iisph/extrapolateWallPressure.hpp"
 
@@ -27,15 +28,13 @@ namespace sluice::iisph {
 /// the rows of an implicit viscous step (solvers::ImplicitRows; NoImplicitRows: none), so that
 /// neither the shift nor the viscous solve before the drift needs a pair loop of its own.
 template <int Dim, class Kernel, class Viscosity, class Shifting, class ImplicitRows>
-void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
-                             const particles::NeighbourSearch<Dim>& search,
-                             const PairKernels<Dim>& k, const WallExtrapolation& walls,
-                             const Kernel& W, const Viscosity& viscosity, const Shifting& shifting,
-                             models::ShiftScratch<Dim>& shiftScratch,
-                             const ImplicitRows& implicitRows,
-                             const Eigen::Matrix<double, Dim, 1>& gravity,
-                             std::vector<Eigen::Matrix<double, Dim, 1>>& viscousVelocity,
-                             std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
+void nonPressureAcceleration(
+    const particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
+    const PairKernels<Dim>& k, const WallExtrapolation& walls, const Kernel& W,
+    const Viscosity& viscosity, const Shifting& shifting, models::ShiftScratch<Dim>& shiftScratch,
+    const ImplicitRows& implicitRows, const Eigen::Matrix<double, Dim, 1>& gravity,
+    std::vector<Eigen::Matrix<double, Dim, 1>>& viscousVelocity,
+    std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration, const RankExchange<Dim>& ranks = {}) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
@@ -52,6 +51,7 @@ void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
         }
         viscousVelocity[w] = models::adamiVelocity(set.velocity[w], sumV, walls.sumW[w]);
     }
+    ranks.refresh(viscousVelocity); // the fluid's terms read the ghost walls' too
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         if (set.kindOf(i) != particles::Kind::fluid) {
@@ -79,6 +79,7 @@ void nonPressureAcceleration(const particles::ParticleSet<Dim>& set,
         shifting.finish(shiftSums, static_cast<std::size_t>(i), shiftScratch);
         implicitRows.finish(row, static_cast<std::size_t>(i));
     }
+    ranks.refresh(acceleration);
 }
 
 } // namespace sluice::iisph

@@ -58,6 +58,7 @@
 #include "solvers/iisph/extrapolateWallPressure.hpp"
 #include "solvers/iisph/pressureAcceleration.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace sluice::iisph {
@@ -78,11 +79,11 @@ struct PressureSolveResult {
 };
 
 template <int Dim>
-PressureSolveResult pressureSolve(particles::ParticleSet<Dim>& set,
-                                  const particles::NeighbourSearch<Dim>& search,
-                                  const PairKernels<Dim>& k, const WallExtrapolation& walls,
-                                  double dt, double sigma, double rho0, std::size_t fluidCount,
-                                  const PressureSolveSettings& s, IisphFields<Dim>& f) {
+PressureSolveResult
+pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
+              const PairKernels<Dim>& k, const WallExtrapolation& walls, double dt, double sigma,
+              double rho0, std::size_t fluidCount, const PressureSolveSettings& s,
+              IisphFields<Dim>& f, const RankExchange<Dim>& ranks = {}) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
     const double dt2 = dt * dt;
@@ -97,9 +98,14 @@ PressureSolveResult pressureSolve(particles::ParticleSet<Dim>& set,
     double smallestError = 0.0;
     for (int l = 0; l < s.maxIterations; ++l) {
         extrapolateWallPressure(set, search, k, walls, p);
+        ranks.refresh(p);
         pressureAcceleration(set, search, k, p, f);
-        // The sweep, and the error it leaves (summed in a fixed order: it decides when to stop).
-        const double errorSum = core::orderedSum(n, [&](std::ptrdiff_t i) {
+        ranks.refresh(f.pressureAcceleration);
+        // The sweep, and the error it leaves (summed in a fixed order: it decides when to stop;
+        // in a parallel run over the owned particles, then over the ranks in their order).
+        const auto rows = std::min(
+            n, static_cast<std::ptrdiff_t>(std::min(ranks.owned, static_cast<std::size_t>(n))));
+        const double errorSum = ranks.total(core::orderedSum(rows, [&](std::ptrdiff_t i) {
             if (set.kindOf(i) != particles::Kind::fluid) {
                 return 0.0;
             }
@@ -118,13 +124,14 @@ PressureSolveResult pressureSolve(particles::ParticleSet<Dim>& set,
             f.nextPressure[i] = aii < 0.0 ? std::max(0.0, p[i] + omega / aii * residual) : 0.0;
             const double estimatedDensity = f.advectedDensity[i] + Ap; // what p^l gives
             return p[i] > 0.0 || estimatedDensity > rho0 ? std::abs(estimatedDensity - rho0) : 0.0;
-        });
+        }));
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             if (set.kindOf(i) == particles::Kind::fluid) {
                 p[i] = f.nextPressure[i];
             }
         }
+        ranks.refresh(p); // the walls' extrapolation reads the ghost fluid's new pressure
         result.iterations = l + 1;
         result.densityError = errorSum / (static_cast<double>(fluidCount) * rho0);
         // Divergence guard: an error grown to twice the smallest of this solve halves omega.

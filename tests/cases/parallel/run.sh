@@ -8,7 +8,8 @@
 # restarts that change the number of ranks (2 -> 3, 2 -> serial, serial -> 4) give the same
 # answer; particles migrate between ranks; the function objects (surge front, column gauge,
 # summary, probes, wall pressure) write the serial run's rows; a case with bad input fails once,
-# from rank 0, with exit status 1; what does not run in parallel yet is refused at its key;
+# from rank 0, with exit status 1; what does not run in parallel yet (forces, implicit
+# viscosity) is refused at its key;
 # SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
 # the .pvd of a parallel run (Xvfb: the test takes the xvfb lock).
 set -euo pipefail
@@ -152,11 +153,13 @@ mpi 2 "$work/functions" log || status=$?
 [ "$status" = 1 ] && grep -q "key 'functions.floor.type'.*not yet available in a parallel run" "$work/functions/log" ||
     { cat "$work/functions/log"; fail "the forces function object was not refused in parallel"; }
 ok "forces refused in parallel at its key"
+cp -r "$work/serial" "$work/implicit" && rm -rf "$work/implicit"/0.0*
+sed -i "s/^  solution: explicit/  solution: implicit/" "$work/implicit/system/sphDict"
 status=0
-(cd "$work/functions" && timeout 60 mpirun --oversubscribe -np 2 iisphSolver -parallel > log.iisph 2>&1) || status=$?
-[ "$status" = 1 ] && grep -q "does not run in parallel yet" "$work/functions/log.iisph" ||
-    { cat "$work/functions/log.iisph"; fail "iisphSolver -parallel was not refused"; }
-ok "iisphSolver -parallel refused"
+mpi 2 "$work/implicit" log || status=$?
+[ "$status" = 1 ] && grep -q "key 'viscosity.solution'.*not yet available in a parallel run" "$work/implicit/log" ||
+    { cat "$work/implicit/log"; fail "implicit viscosity was not refused in parallel"; }
+ok "implicit viscosity refused in parallel at its key"
 
 # --- SIGTERM to the ranks ---------------------------------------------------------------------
 cp -r "$work/serial" "$work/signal" && rm -rf "$work/signal"/0.0*
