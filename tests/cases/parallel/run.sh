@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Parallel runs (issue 16): mpirun --oversubscribe -np 2, 3 and 4 wcsphSolver -parallel on the
-# dam break (damBreak2D without its function objects, 0.01 s, 327 steps) and on the periodic
+# dam break (damBreak2D without its function objects, 0.01 s, 327 steps), on the 3D dam break
+# of SPHERIC Test 2 (50 steps, 3 ranks, its sensors' rows too) and on the periodic
 # Taylor-Green box with particle shifting (0.02 s) give the serial run's particles, matched by
 # id, to round-off (bounds: 1e-13 m, 1e-11 m/s, 1e-10 of the largest pressure; measured when
 # written: 1.7e-16 m, 4.9e-14 m/s, 1.8e-13 on the dam break); the same bits twice on 3 ranks;
@@ -86,6 +87,19 @@ cp -r "$work/serial" "$work/fromSerial" && rm -rf "$work/fromSerial/0.01"
 restart "$work/fromSerial"
 mpi 4 "$work/fromSerial" log || fail "4 ranks from the serial 0.005/"
 same "$work/serial/0.01/particles.vtp" "$work/fromSerial/0.01/particles.pvtp" "serial to 0.005, then 4 ranks"
+
+# --- the 3D dam break (SPHERIC Test 2), 50 steps, with its wall pressure sensors and gauges ------
+cp -r "$src/tutorials/wcsph/damBreak3DObstacle" "$work/d3Serial"
+(cd "$work/d3Serial" && ./Allclean >/dev/null && particleGen >/dev/null)
+sed -i "s/^  endTime: .*/  endTime: 0.0195/; s/^  writeInterval: .*/  writeInterval: 0.0195/" "$work/d3Serial/system/sphDict"
+cp -r "$work/d3Serial" "$work/d3np3"
+(cd "$work/d3Serial" && wcsphSolver > log 2>&1) || fail "the serial 3D dam break"
+steps=$(grep -c '^Time = ' "$work/d3Serial/log")
+mpi 3 "$work/d3np3" log || { tail -5 "$work/d3np3/log"; fail "the 3D dam break on 3 ranks"; }
+same "$work/d3Serial/0.0195/particles.vtp" "$work/d3np3/0.0195/particles.pvtp" "3D dam break, $steps steps, 3 ranks against serial"
+out=$(/usr/bin/python3 "$here/compareRows.py" "$work/d3Serial/postProcessing" "$work/d3np3/postProcessing" 1e-10) ||
+    { echo "$out"; fail "the 3D dam break's sensors on 3 ranks"; }
+ok "3D dam break's wall pressure sensors and gauges on 3 ranks: $(echo "$out" | tr '\n' ';')"
 
 # --- periodic, with particle shifting ---------------------------------------------------------
 prepare "$work/tgSerial" taylorGreen2D 0.02 0.01
