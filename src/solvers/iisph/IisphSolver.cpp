@@ -131,11 +131,6 @@ void IisphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
             }
         }
     }
-    if (models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
-                                           data.start.extras.regions)) {
-        throw core::InputError((data.caseDir / "system" / "particleDict").string(), 0, "motion",
-                               "moving walls" + notYet);
-    }
 }
 
 template <int Dim, class Kernel>

@@ -135,11 +135,6 @@ void WcsphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
             }
         }
     }
-    if (models::WallMotions<Dim>::fromCase(data.caseDir / "system" / "particleDict",
-                                           data.start.extras.regions)) {
-        throw core::InputError((data.caseDir / "system" / "particleDict").string(), 0, "motion",
-                               "moving walls" + notYet);
-    }
 }
 
 template <int Dim, class Kernel>

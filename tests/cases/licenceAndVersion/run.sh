@@ -35,7 +35,7 @@ expected="Sluice $version"
 if git -C "$src" rev-parse HEAD > /dev/null 2>&1; then
     expected="$expected, commit $(git -C "$src" rev-parse --short=12 HEAD)"
 fi
-for app in particleGen checkCase wcsphSolver iisphSolver postProcess listTimes; do
+for app in particleGen checkCase wcsphSolver iisphSolver postProcess listTimes reconstructCase; do
     out=$("$app" -version 2>&1)
     status=$?
     check "$app -version prints '$app ($expected)'" '[ "$status" -eq 0 ] && [ "$out" = "$app ($expected)" ]'

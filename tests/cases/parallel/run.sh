@@ -2,8 +2,9 @@
 # SPDX-License-Identifier: Apache-2.0
 # Parallel runs (issue 16): mpirun --oversubscribe -np 2, 3 and 4 wcsphSolver -parallel on the
 # dam break (damBreak2D without its function objects, 0.01 s, 327 steps), on the 3D dam break
-# of SPHERIC Test 2 (50 steps, 3 ranks, its sensors' rows too) and on the periodic
-# Taylor-Green box with particle shifting (0.02 s) give the serial run's particles, matched by
+# of SPHERIC Test 2 (50 steps, 3 ranks, its sensors' rows too), on Couette flow with a moving
+# plate and on the periodic Taylor-Green box with particle shifting (0.02 s) give the serial
+# run's particles, matched by
 # id, to round-off (bounds: 1e-13 m, 1e-11 m/s, 1e-10 of the largest pressure; measured when
 # written: 1.7e-16 m, 4.9e-14 m/s, 1.8e-13 on the dam break); the same bits twice on 3 ranks;
 # restarts that change the number of ranks (2 -> 3, 2 -> serial, serial -> 4) give the same
@@ -12,7 +13,8 @@
 # from rank 0, with exit status 1; what does not run in parallel yet (forces, implicit
 # viscosity) is refused at its key;
 # SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
-# the .pvd of a parallel run (Xvfb: the test takes the xvfb lock).
+# the .pvd of a parallel run (Xvfb: the test takes the xvfb lock); reconstructCase merges the
+# pieces into the serial particles.vtp.
 set -euo pipefail
 src="${SLUICE_DIR:?}"
 here="$(dirname "$(readlink -f "$0")")"
@@ -101,6 +103,26 @@ out=$(/usr/bin/python3 "$here/compareRows.py" "$work/d3Serial/postProcessing" "$
     { echo "$out"; fail "the 3D dam break's sensors on 3 ranks"; }
 ok "3D dam break's wall pressure sensors and gauges on 3 ranks: $(echo "$out" | tr '\n' ';')"
 
+# --- a moving wall: Couette flow between a fixed and a moving plate, periodic along them ------
+prepare "$work/couetteSerial" couette2D 0.02 0.01
+cp -r "$work/couetteSerial" "$work/couette3"
+(cd "$work/couetteSerial" && wcsphSolver > log 2>&1) || fail "the serial Couette flow"
+mpi 3 "$work/couette3" log || { tail -5 "$work/couette3/log"; fail "the Couette flow on 3 ranks"; }
+same "$work/couetteSerial/0.02/particles.vtp" "$work/couette3/0.02/particles.pvtp" "moving plate (couette2D), 3 ranks against serial"
+
+# --- reconstructCase: one serial particles.vtp of the pieces ----------------------------------
+(cd "$work/np3" && reconstructCase > log.reconstruct 2>&1) || fail "reconstructCase"
+for t in 0.005 0.01; do
+    [ -f "$work/np3/$t/particles.vtp" ] || fail "reconstructCase wrote no $t/particles.vtp"
+    out=$(/usr/bin/python3 "$here/compare.py" "$work/np3/$t/particles.pvtp" "$work/np3/$t/particles.vtp" 0 0 0) ||
+        fail "reconstructCase: $t/particles.vtp is not its pieces: $out"
+done
+grep -q 'file="0.01/particles.vtp"' "$work/np3/np3.pvd" || fail "after reconstructCase the .pvd does not list 0.01/particles.vtp"
+(cd "$work/np3" && reconstructCase -latestTime -rmPieces > /dev/null 2>&1) || fail "reconstructCase -rmPieces"
+[ ! -e "$work/np3/0.01/particles.pvtp" ] && [ ! -e "$work/np3/0.01/particles_0.vtp" ] && [ -e "$work/np3/0.005/particles_0.vtp" ] ||
+    fail "reconstructCase -latestTime -rmPieces removed the wrong files"
+ok "reconstructCase: 0.005/ and 0.01/particles.vtp hold their pieces' particles exactly, the .pvd lists them; -latestTime -rmPieces"
+
 # --- periodic, with particle shifting ---------------------------------------------------------
 prepare "$work/tgSerial" taylorGreen2D 0.02 0.01
 cp -r "$work/tgSerial" "$work/tg3"
@@ -147,9 +169,9 @@ for t in times:
     counts.append(reader.GetDataInformation().GetNumberOfPoints())
 print("times", " ".join(f"{t:g}" for t in times), "points", " ".join(str(c) for c in counts))
 PY
-out=$(timeout 300 "$src/etc/paraview/pvpython" "$work/openInParaView.py" "$work/np3/np3.pvd" 2>&1 | tail -1)
-[ "$out" = "times 0 0.005 0.01 points 4658 4658 4658" ] || fail "ParaView on the 3 ranks' .pvd: $out"
-ok "ParaView opens the 3 ranks' .pvd (0/particles.vtp, then 0.005/ and 0.01/particles.pvtp): $out"
+out=$(timeout 300 "$src/etc/paraview/pvpython" "$work/openInParaView.py" "$work/np4/np4.pvd" 2>&1 | tail -1)
+[ "$out" = "times 0 0.005 0.01 points 4658 4658 4658" ] || fail "ParaView on the 4 ranks' .pvd: $out"
+ok "ParaView opens the 4 ranks' .pvd (0/particles.vtp, then 0.005/ and 0.01/particles.pvtp): $out"
 
 # --- bad input, and what does not run in parallel yet -----------------------------------------
 cp -r "$work/serial" "$work/broken" && rm -rf "$work/broken"/0.0*
