@@ -23,6 +23,7 @@
 
 #include "postprocessing/FunctionObject.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 
 namespace sluice::postprocessing {
@@ -65,11 +66,15 @@ public:
         return {q};
     }
 
+    /// A sum over the region's wall particles: a parallel rank adds its own walls' pairs.
+    bool sumsOverParticles() const override { return true; }
+
     std::vector<std::vector<double>> evaluate(const FieldContext<Dim>& c) const override {
         const auto& set = c.set;
         const auto& ph = c.physics;
         Vec pressure = Vec::Zero(), viscous = Vec::Zero();
-        for (std::size_t w = 0; w < set.size(); ++w) {
+        const std::size_t walls = std::min(c.owned, set.size());
+        for (std::size_t w = 0; w < walls; ++w) {
             if (set.kindOf(w) == particles::Kind::fluid || !region_.contains(set.id[w])) {
                 continue;
             }

@@ -17,6 +17,7 @@
 #include "particles/ParticleSet.hpp"
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,9 @@ struct FieldContext {
     const particles::NeighbourSearch<Dim>& search;
     const Physics<Dim>& physics;
     double removedMass = 0.0; ///< of the fluid particles removed since t = 0 [kg (2D: kg/m)]
+    /// The particles whose terms an object that sums over particles adds: a parallel rank's
+    /// own (the first `owned`; the rest are ghosts, which their owners add), or all.
+    std::size_t owned = std::numeric_limits<std::size_t>::max();
 };
 
 /// One output file: its name (without .dat), `#` lines above the column names, the columns
@@ -82,6 +86,9 @@ public:
     virtual std::vector<std::vector<double>> evaluate(const FieldContext<Dim>& c) const = 0;
     /// Whether evaluate() queries FieldContext::search (which is then built for it).
     virtual bool needsSearch() const { return true; }
+    /// Whether its rows are sums of terms of single particles (of FieldContext::owned), so that
+    /// a parallel run adds each rank's instead of gathering the particles.
+    virtual bool sumsOverParticles() const { return false; }
 };
 
 /// "(x y z)" of a point, for headers (z = 0 in 2D).

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 namespace sluice::postprocessing {
@@ -67,7 +68,8 @@ FunctionObjects<Dim>::FunctionObjects(const core::Dictionary& functions, double 
                                       const std::optional<particles::PeriodicDomain<Dim>>& domain)
     : functions_(functions)
     , physics_(std::move(physics))
-    , search_(physics_.supportRadius, domain) {
+    , search_(physics_.supportRadius, domain)
+    , localSearch_(physics_.supportRadius, domain) {
     using Types = FunctionObjectCatalogue<Dim>;
     for (const auto& name : functions.keys()) {
         const auto d = functions.subDict(name);
@@ -209,15 +211,6 @@ bool FunctionObjects<Dim>::due(double t, bool force) const {
 }
 
 template <int Dim>
-void FunctionObjects<Dim>::skip(double t, bool force) {
-    for (auto& e : entries_) {
-        if (!force && e.interval > 0.0) {
-            e.lastIndex = std::max(e.lastIndex, intervalIndex(t, e.interval));
-        }
-    }
-}
-
-template <int Dim>
 std::vector<std::pair<std::string, std::string>> FunctionObjects<Dim>::types() const {
     std::vector<std::pair<std::string, std::string>> out;
     for (const auto& e : entries_) {
@@ -229,6 +222,52 @@ std::vector<std::pair<std::string, std::string>> FunctionObjects<Dim>::types() c
 template <int Dim>
 void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& set, bool force) {
     bool searched = false;
+    run(t, force, true, [&](const Entry& e) {
+        if (!searched && e.object->needsSearch()) {
+            search_.build(set.position);
+            searched = true;
+        }
+        return e.object->evaluate(FieldContext<Dim>{set, search_, physics_, removedMass_});
+    });
+}
+
+template <int Dim>
+void FunctionObjects<Dim>::executeParallel(
+    double t, bool force, const particles::ParticleSet<Dim>& gathered,
+    const particles::ParticleSet<Dim>& local, std::size_t owned, bool writes,
+    const std::function<void(std::vector<double>&)>& sumOverRanks) {
+    bool searchedAll = false, searchedLocal = false;
+    run(t, force, writes, [&](const Entry& e) {
+        if (e.object->sumsOverParticles()) {
+            // On every rank, over its own particles (their neighbours among its ghosts too).
+            if (!searchedLocal) {
+                localSearch_.build(local.position);
+                searchedLocal = true;
+            }
+            auto rows = e.object->evaluate(
+                FieldContext<Dim>{local, localSearch_, physics_, removedMass_, owned});
+            for (auto& row : rows) {
+                sumOverRanks(row);
+            }
+            return rows;
+        }
+        if (!writes) {
+            return std::vector<std::vector<double>>{}; // rank 0 evaluates it
+        }
+        if (!searchedAll && e.object->needsSearch()) {
+            search_.build(gathered.position);
+            searchedAll = true;
+        }
+        return e.object->evaluate(FieldContext<Dim>{gathered, search_, physics_, removedMass_});
+    });
+}
+
+template <int Dim>
+template <class Evaluate>
+void FunctionObjects<Dim>::run(double t, bool force, bool writes, Evaluate&& evaluate) {
+    // A file that cannot be written stops the run, but only after every object due has been
+    // evaluated: in a parallel run the others' evaluations are collective.
+    std::optional<core::OutputError> failed;
     for (auto& e : entries_) {
         if (!force && e.interval > 0.0) {
             const long index = intervalIndex(t, e.interval);
@@ -237,12 +276,10 @@ void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& 
             }
             e.lastIndex = index;
         }
-        if (!searched && e.object->needsSearch()) {
-            search_.build(set.position);
-            searched = true;
+        const auto rows = evaluate(e);
+        if (!writes) {
+            continue;
         }
-        const auto rows =
-            e.object->evaluate(FieldContext<Dim>{set, search_, physics_, removedMass_});
         if (!e.evaluated) {
             e.evaluated = true;
             warnOfMissingValues(e, rows, t);
@@ -254,8 +291,15 @@ void FunctionObjects<Dim>::execute(double t, const particles::ParticleSet<Dim>& 
             }
             e.files[q] << line << "\n";
             e.files[q].flush();
-            failIfNotWritten(e, q);
+            try {
+                failIfNotWritten(e, q);
+            } catch (const core::OutputError& error) {
+                failed = failed ? failed : error;
+            }
         }
+    }
+    if (failed) {
+        throw *failed;
     }
 }
 

@@ -59,9 +59,14 @@ public:
     void execute(double t, const particles::ParticleSet<Dim>& set, bool force = false);
     /// Whether an object is due at time t (execute() would evaluate it).
     bool due(double t, bool force = false) const;
-    /// What execute() does to the schedule, evaluating nothing: the other ranks of a parallel
-    /// run, whose rank 0 evaluates the objects on every rank's particles.
-    void skip(double t, bool force = false);
+    /// A parallel run's execute(), on every rank at once (solvers/common/ParallelParticles.hpp):
+    /// an object whose rows are sums over particles (forces) is evaluated by each rank on its
+    /// `local` particles, the first `owned` its own and the rest their ghosts, and its rows are
+    /// added over the ranks by `sumOverRanks`; the others are evaluated on `gathered` (every
+    /// rank's particles, on the rank that `writes`: rank 0). Only that rank writes rows.
+    void executeParallel(double t, bool force, const particles::ParticleSet<Dim>& gathered,
+                         const particles::ParticleSet<Dim>& local, std::size_t owned, bool writes,
+                         const std::function<void(std::vector<double>&)>& sumOverRanks);
     /// The type of each object, for a solver that cannot give what one needs.
     std::vector<std::pair<std::string, std::string>> types() const;
     /// The mass of the fluid particles removed since t = 0 (solvers/common/Outflow.hpp).
@@ -83,12 +88,16 @@ private:
     /// The first evaluation's warning of columns that are nan (a point outside the fluid).
     static void warnOfMissingValues(const Entry& e, const std::vector<std::vector<double>>& rows,
                                     double t);
+    /// The objects due at t: their rows from evaluate(entry), written where `writes`.
+    template <class Evaluate>
+    void run(double t, bool force, bool writes, Evaluate&& evaluate);
     /// Opens e's files in `out`: anew, with the header, or appending.
     static void openFiles(Entry& e, const std::filesystem::path& out, bool append);
     std::vector<Entry> entries_;
     const core::Dictionary functions_; ///< for the message of a name it does not have
     Physics<Dim> physics_;
     particles::NeighbourSearch<Dim> search_;
+    particles::NeighbourSearch<Dim> localSearch_; ///< of a parallel rank's own particles
     double removedMass_ = 0.0;
 };
 

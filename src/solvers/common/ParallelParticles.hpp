@@ -148,8 +148,9 @@ public:
     }
 
     /// The function objects (postprocessing/FunctionObjects.hpp) of a parallel run at time t:
-    /// when one is due, rank 0 evaluates it on every rank's particles and writes its rows; the
-    /// other ranks keep the schedule. A failure (a full disk) is an OutputError on every rank.
+    /// when one is due, rank 0 evaluates it on every rank's particles and writes its rows, or,
+    /// for an object whose rows are sums over particles (forces), each rank on its own and the
+    /// rows are added. A failure (a full disk) is an OutputError on every rank.
     template <class Functions>
     void executeFunctions(Functions& functions, double t, const Set& set, bool force = false) {
         if (!functions.due(t, force)) {
@@ -157,14 +158,15 @@ public:
         }
         gatherOnMaster(set, gathered_);
         std::optional<std::string> failure;
-        if (comm_.isMaster()) {
-            try {
-                functions.execute(t, gathered_, force);
-            } catch (const std::exception& e) {
-                failure = e.what();
+        const auto sum = [&](std::vector<double>& row) {
+            for (double& v : row) {
+                v = comm_.sum(v);
             }
-        } else {
-            functions.skip(t, force);
+        };
+        try {
+            functions.executeParallel(t, force, gathered_, set, owned_, comm_.isMaster(), sum);
+        } catch (const std::exception& e) {
+            failure = e.what(); // rank 0's files; the sums were collective on every rank
         }
         if (const auto message = comm_.first(failure)) {
             throw core::OutputError(*message);

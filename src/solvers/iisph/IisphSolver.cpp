@@ -121,16 +121,6 @@ void IisphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
         solvers::failAtKey(sph, "pressureSolver", "freeSurface",
                            "the projection of a box without a free surface" + notYet);
     }
-    if (sph.dictionary && sph.dictionary->has("functions")) {
-        const auto functions = sph.section("functions");
-        for (const auto& name : functions.keys()) {
-            const auto d = functions.subDict(name);
-            if (d.template getOr<std::string>("type", "") == "forces") {
-                d.failWith("type", "the forces function object" + notYet + " (postProcess -func " +
-                                       name + " evaluates it afterwards)");
-            }
-        }
-    }
 }
 
 template <int Dim, class Kernel>

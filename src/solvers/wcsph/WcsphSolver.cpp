@@ -125,16 +125,6 @@ void WcsphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
     if (sph.viscosity.solution == "implicit") {
         solvers::failAtKey(sph, "viscosity", "solution", "implicit viscosity" + notYet);
     }
-    if (sph.dictionary && sph.dictionary->has("functions")) {
-        const auto functions = sph.section("functions");
-        for (const auto& name : functions.keys()) {
-            const auto d = functions.subDict(name);
-            if (d.template getOr<std::string>("type", "") == "forces") {
-                d.failWith("type", "the forces function object" + notYet + " (postProcess -func " +
-                                       name + " evaluates it afterwards)");
-            }
-        }
-    }
 }
 
 template <int Dim, class Kernel>

@@ -2,7 +2,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # iisphSolver -parallel (issue 16): the relaxed Jacobi pressure solve with the ghosts' pressure
 # and pressure acceleration exchanged every sweep and its density error summed over the ranks.
-# tutorials/iisph/damBreak2D (130 steps to 0.05 s, its function objects too) and the hydrostatic tank
+# tutorials/iisph/damBreak2D (130 steps to 0.05 s, its function objects and forces on the tank) and the hydrostatic tank
 # (0.2 s, with particle shifting) on 2 and 3 ranks against the serial run, matched by id, with
 # the same steps and pressure iterations; the same bits twice on 3 ranks; a restart from 2 ranks
 # on 3. A pressure of the ghost fluid left stale after a sweep (the walls' extrapolation reads
@@ -36,6 +36,7 @@ prepare() { # prepare DIR TUTORIAL ENDTIME WRITEINTERVAL [keepFunctions]
 }
 
 prepare "$work/serial" damBreak2D 0.05 0.025 keepFunctions
+printf '  floor:\n    type: forces\n    region: tank\n    writeInterval: 0.005\n' >> "$work/serial/system/sphDict"
 (cd "$work/serial" && iisphSolver > log 2>&1) || fail "the serial IISPH dam break"
 for n in 2 3; do
     cp -r "$work/serial" "$work/np$n" && rm -rf "$work/np$n"/0.* "$work/np$n/postProcessing"

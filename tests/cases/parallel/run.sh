@@ -9,9 +9,10 @@
 # written: 1.7e-16 m, 4.9e-14 m/s, 1.8e-13 on the dam break); the same bits twice on 3 ranks;
 # restarts that change the number of ranks (2 -> 3, 2 -> serial, serial -> 4) give the same
 # answer; particles migrate between ranks; the function objects (surge front, column gauge,
-# summary, probes, wall pressure) write the serial run's rows; a case with bad input fails once,
-# from rank 0, with exit status 1; what does not run in parallel yet (forces, implicit
-# viscosity) is refused at its key;
+# summary, probes, wall pressure, and forces, which each rank sums over its own walls) write the
+# serial run's rows; a case with bad input fails once,
+# from rank 0, with exit status 1; what does not run in parallel yet (implicit viscosity) is
+# refused at its key;
 # SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
 # the .pvd of a parallel run (Xvfb: the test takes the xvfb lock); reconstructCase merges the
 # pieces into the serial particles.vtp.
@@ -148,13 +149,17 @@ cat >> "$work/foSerial/system/sphDict" <<'YAML'
     points: [[0.03, 0]]
     normal: [0, 1]
     radius: 0.005
+  floor:
+    type: forces
+    region: tank
+    writeInterval: 0.002
 YAML
 cp -r "$work/foSerial" "$work/fo3"
 (cd "$work/foSerial" && wcsphSolver > log 2>&1) || fail "the serial dam break with function objects"
 mpi 3 "$work/fo3" log || { tail -5 "$work/fo3/log"; fail "function objects on 3 ranks"; }
 out=$(/usr/bin/python3 "$here/compareRows.py" "$work/foSerial/postProcessing" "$work/fo3/postProcessing" 1e-10) ||
     { echo "$out"; fail "function objects on 3 ranks: other rows than serial"; }
-ok "function objects on 3 ranks give the serial rows (front, column, summary, probes, wallPressure every step):"
+ok "function objects on 3 ranks give the serial rows (front, column, summary, probes, forces, wallPressure every step):"
 echo "$out" | sed 's/^/       /'
 
 # --- ParaView opens a parallel run's .pvd: every particle at every time ------------------------
@@ -182,13 +187,6 @@ mpi 2 "$work/broken" log || status=$?
 [ "$(grep -c '^Error' "$work/broken/log")" = 1 ] || { cat "$work/broken/log"; fail "bad input on 2 ranks: not one message"; }
 grep -q "endTime" "$work/broken/log" || fail "bad input: the message does not name endTime"
 ok "bad input on 2 ranks: exit 1, one message: $(grep '^Error' "$work/broken/log" | head -c 120)"
-cp -r "$work/serial" "$work/functions" && rm -rf "$work/functions"/0.0*
-printf 'functions:\n  floor:\n    type: forces\n    region: tank\n' >> "$work/functions/system/sphDict"
-status=0
-mpi 2 "$work/functions" log || status=$?
-[ "$status" = 1 ] && grep -q "key 'functions.floor.type'.*not yet available in a parallel run" "$work/functions/log" ||
-    { cat "$work/functions/log"; fail "the forces function object was not refused in parallel"; }
-ok "forces refused in parallel at its key"
 cp -r "$work/serial" "$work/implicit" && rm -rf "$work/implicit"/0.0*
 sed -i "s/^  solution: explicit/  solution: implicit/" "$work/implicit/system/sphDict"
 status=0
