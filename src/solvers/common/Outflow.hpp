@@ -98,6 +98,13 @@ public:
                "); fluid particles that leave it are removed";
     }
 
+    /// Whether particle i is fluid outside the region, with a finite state.
+    bool escapes(const particles::ParticleSet<Dim>& set, std::size_t i) const {
+        // A state that is not finite is a blow-up (Diagnostics.hpp), not an outflow.
+        return set.kindOf(i) == particles::Kind::fluid && set.position[i].allFinite() &&
+               set.velocity[i].allFinite() && !box_.contains(set.position[i]);
+    }
+
     /// How many of the first `count` particles are fluid outside the region (with a finite
     /// state), without removing them.
     std::size_t escaping(const particles::ParticleSet<Dim>& set, std::size_t count) const {
@@ -150,6 +157,17 @@ public:
                 listed + "); " + std::to_string(totals_.count) + " so far, mass " +
                 core::formatNumber(totals_.mass) + (Dim == 2 ? " kg/m" : " kg")};
         return kept;
+    }
+
+    /// What the other ranks of a parallel run do where rank 0 removes (ParallelParticles.hpp):
+    /// the run's totals, as rank 0 has them, and no row or warning of their own.
+    void setTotals(const Totals& totals) {
+        totals_ = totals;
+        stepWarning_.reset();
+    }
+    /// No removal this step (the warning of the last one is cleared).
+    void clearStepWarning() {
+        stepWarning_.reset();
     }
 
     /// The removals of the last step, for the step's report.
@@ -210,12 +228,6 @@ private:
             box.max[k] = hi->second;
         }
         return box;
-    }
-
-    bool escapes(const particles::ParticleSet<Dim>& set, std::size_t i) const {
-        // A state that is not finite is a blow-up (Diagnostics.hpp), not an outflow.
-        return set.kindOf(i) == particles::Kind::fluid && set.position[i].allFinite() &&
-               set.velocity[i].allFinite() && !box_.contains(set.position[i]);
     }
 
     /// The sides of the region x is beyond, named as boxWalls' open sides are: "ymax", or

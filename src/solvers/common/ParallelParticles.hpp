@@ -28,6 +28,7 @@
 #include "parallel/Halo.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
+#include "solvers/common/Outflow.hpp"
 #include "solvers/common/StepSolver.hpp"
 
 #include <unistd.h>
@@ -135,6 +136,11 @@ public:
         for (std::size_t i = 0; i < owned_; ++i) {
             mine[i] = i;
         }
+        gatherOnMaster(set, mine, all);
+    }
+
+    /// Collective: the particles `mine` of every rank, in rank order, in `all` on rank 0.
+    void gatherOnMaster(const Set& set, const std::vector<std::size_t>& mine, Set& all) const {
         std::vector<std::byte> bytes;
         parallel::pack(mine, bytes, set.position, set.velocity, set.density, set.pressure, set.mass,
                        set.kind, set.id);
@@ -171,6 +177,49 @@ public:
         if (const auto message = comm_.first(failure)) {
             throw core::OutputError(*message);
         }
+    }
+
+    /// Collective: the owned fluid particles that left `outflow`'s allowed region go, as in a
+    /// serial run (solvers/common/Outflow.hpp): rank 0 records every rank's (its file, its
+    /// warning, the totals, which it gives the others), each rank keeps its other owned
+    /// particles in order with their `fields`, and the ghosts are dropped: the caller lists
+    /// again. Returns whether any particle went.
+    template <class... T>
+    bool removeEscaped(Outflow<Dim>& outflow, Set& set, double t, std::vector<T>&... fields) {
+        std::vector<std::size_t> leaving, kept;
+        for (std::size_t i = 0; i < owned_; ++i) {
+            (outflow.escapes(set, i) ? leaving : kept).push_back(i);
+        }
+        if (comm_.sum(static_cast<std::int64_t>(leaving.size())) == 0) {
+            outflow.clearStepWarning();
+            return false;
+        }
+        Set escaped;
+        gatherOnMaster(set, leaving, escaped);
+        std::optional<std::string> failure;
+        double totals[2] = {0.0, 0.0};
+        if (comm_.isMaster()) {
+            try {
+                outflow.remove(escaped, t); // all of them leave: their rows, the warning
+            } catch (const std::exception& e) {
+                failure = e.what();
+            }
+            totals[0] = static_cast<double>(outflow.totals().count);
+            totals[1] = outflow.totals().mass;
+        }
+        MPI_Bcast(totals, 2, MPI_DOUBLE, 0, comm_.handle());
+        if (!comm_.isMaster()) {
+            outflow.setTotals({static_cast<long>(totals[0]), totals[1]});
+        }
+        if (const auto message = comm_.first(failure)) {
+            throw core::OutputError(*message);
+        }
+        set.resize(owned_);
+        (fields.resize(owned_), ...);
+        set.keep(kept, buffer_);
+        (buffer_.apply(fields, kept), ...);
+        owned_ = kept.size();
+        return true;
     }
 
     /// A rank's report (over its owned fluid particles, `fluid` of them) made the run's.

@@ -428,14 +428,12 @@ void WcsphSolver<Dim, Kernel>::advanceArkode(double dt, double newTime) {
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::removeEscapedParticles() {
     if (parallel_) {
-        const auto& comm = parallel_->communicator();
-        const auto leaving =
-            comm.sum(static_cast<std::int64_t>(outflow_.escaping(set_, ownedCount())));
-        if (leaving > 0) {
-            throw solvers::CollectiveError(
-                std::to_string(leaving) + " fluid particle(s) left the allowed region (" +
-                outflow_.describe() +
-                "); removing particles is not yet available in a parallel run (-parallel)");
+        if (parallel_->removeEscaped(outflow_, set_, time_, acceleration_, densityRate_)) {
+            if (functions_) {
+                functions_->setRemovedMass(outflow_.totals().mass);
+            }
+            wroteState_ = true; // the ghosts went with them: list again, and the leak check
+            updateNeighbours();
         }
         return;
     }

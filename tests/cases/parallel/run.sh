@@ -8,7 +8,9 @@
 # id, to round-off (bounds: 1e-13 m, 1e-11 m/s, 1e-10 of the largest pressure; measured when
 # written: 1.7e-16 m, 4.9e-14 m/s, 1.8e-13 on the dam break); the same bits twice on 3 ranks;
 # restarts that change the number of ranks (2 -> 3, 2 -> serial, serial -> 4) give the same
-# answer; particles migrate between ranks; the function objects (surge front, column gauge,
+# answer; particles migrate between ranks; particles that leave the allowed region (the jet of
+# tests/cases/outflow, both solvers) are removed as in the serial run, listed in the same rows;
+# the function objects (surge front, column gauge,
 # summary, probes, wall pressure, and forces, which each rank sums over its own walls) write the
 # serial run's rows; a case with bad input fails once,
 # from rank 0, with exit status 1; what does not run in parallel yet (implicit viscosity) is
@@ -110,6 +112,22 @@ cp -r "$work/couetteSerial" "$work/couette3"
 (cd "$work/couetteSerial" && wcsphSolver > log 2>&1) || fail "the serial Couette flow"
 mpi 3 "$work/couette3" log || { tail -5 "$work/couette3/log"; fail "the Couette flow on 3 ranks"; }
 same "$work/couetteSerial/0.02/particles.vtp" "$work/couette3/0.02/particles.pvtp" "moving plate (couette2D), 3 ranks against serial"
+
+# --- a splash: particles leaving the allowed region are removed on their ranks, listed by rank 0 -
+for solver in wcsph iisph; do
+    cp -r "$src/tests/cases/outflow/jet" "$work/jet-$solver"
+    sed -i "s/^solver: wcsph/solver: $solver/" "$work/jet-$solver/system/sphDict"
+    (cd "$work/jet-$solver" && particleGen > /dev/null 2>&1)
+    cp -r "$work/jet-$solver" "$work/jet-$solver-2"
+    (cd "$work/jet-$solver" && "${solver}Solver" > log 2>&1) || fail "the serial $solver jet"
+    (cd "$work/jet-$solver-2" && timeout 300 mpirun --oversubscribe -np 2 "${solver}Solver" -parallel > log 2>&1) ||
+        { tail -5 "$work/jet-$solver-2/log"; fail "the $solver jet on 2 ranks"; }
+    grep -aq "^Removed 16 fluid particles since t = 0" "$work/jet-$solver-2/log" || fail "$solver jet on 2 ranks: not 16 removed"
+    out=$(/usr/bin/python3 "$here/compareRows.py" "$work/jet-$solver/postProcessing" "$work/jet-$solver-2/postProcessing" 1e-10) ||
+        { echo "$out"; fail "$solver jet on 2 ranks: other rows"; }
+    same "$work/jet-$solver/0.12/particles.vtp" "$work/jet-$solver-2/0.12/particles.pvtp" \
+        "$solver jet, 16 of its particles removed, 2 ranks against serial ($(echo "$out" | tr '\n' ';'))"
+done
 
 # --- reconstructCase: one serial particles.vtp of the pieces ----------------------------------
 (cd "$work/np3" && reconstructCase > log.reconstruct 2>&1) || fail "reconstructCase"
