@@ -31,6 +31,11 @@ keep=()
 for v in OMP_NUM_THREADS OMP_TOOL_LIBRARIES ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS TSAN_OPTIONS; do
     if [ -n "${!v:-}" ]; then keep+=("$v=${!v}"); fi
 done
+# The tutorial runs its solver on 2 MPI ranks (runParallel). Open MPI leaves allocations at
+# MPI_Finalize in the components it has unloaded by then, which LeakSanitizer can neither name
+# nor suppress (etc/sanitizers/lsan.supp), so under the sanitizers this Allrun is checked for
+# memory errors and undefined behaviour, not for leaks; every other test keeps the leak check.
+if [ -n "${LSAN_OPTIONS:-}" ]; then keep+=("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"); fi
 env -i HOME="$work" PATH=/usr/bin:/bin "${keep[@]}" bash -c '
     . "'"$work"'/moved/etc/bashrc"
     [ "$(command -v wcsphSolver)" = "'"$work"'/moved/bin/wcsphSolver" ] || { echo "wcsphSolver is $(command -v wcsphSolver)"; exit 1; }
