@@ -35,7 +35,8 @@ done
 # MPI_Finalize in the components it has unloaded by then, which LeakSanitizer can neither name
 # nor suppress (etc/sanitizers/lsan.supp), so under the sanitizers this Allrun is checked for
 # memory errors and undefined behaviour, not for leaks; every other test keeps the leak check.
-if [ -n "${LSAN_OPTIONS:-}" ]; then keep+=("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"); fi
+# (A build without AddressSanitizer does not read ASAN_OPTIONS.)
+keep+=("ASAN_OPTIONS=${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0")
 env -i HOME="$work" PATH=/usr/bin:/bin "${keep[@]}" bash -c '
     . "'"$work"'/moved/etc/bashrc"
     [ "$(command -v wcsphSolver)" = "'"$work"'/moved/bin/wcsphSolver" ] || { echo "wcsphSolver is $(command -v wcsphSolver)"; exit 1; }
