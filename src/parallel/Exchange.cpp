@@ -4,8 +4,10 @@
 #include <zoltan_comm.h>
 #include <zoltan_types.h>
 
+#include <algorithm>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 namespace sluice::parallel {
 
@@ -39,6 +41,13 @@ void ExchangePlan::exchange(const std::vector<std::byte>& send, std::size_t reco
     }
     if (recordBytes > static_cast<std::size_t>(std::numeric_limits<int>::max())) {
         throw std::length_error("parallel::ExchangePlan: a record over 2 GB");
+    }
+    // Zoltan and MPI count a message's bytes in an int.
+    const auto limit = static_cast<std::size_t>(std::numeric_limits<int>::max());
+    if (send.size() > limit || receiveCount_ * recordBytes > limit) {
+        throw std::length_error("an exchange of particles over 2 GB on one rank (" +
+                                std::to_string(std::max(send.size(), receiveCount_ * recordBytes)) +
+                                " bytes): run on more ranks");
     }
     received.resize(receiveCount_ * recordBytes);
     // Zoltan reads the send buffer only; its interface is not const.

@@ -162,6 +162,17 @@ public:
         if (!functions.due(t, force)) {
             return;
         }
+        // A position that is not finite would stop one rank's neighbour search alone: agreed
+        // first, it is the step's blow-up on every rank (the last good state is written).
+        bool finite = true;
+        for (std::size_t i = 0; i < owned_ && finite; ++i) {
+            finite = set.position[i].allFinite();
+        }
+        if (comm_.any(!finite)) {
+            throw CollectiveError("a particle's position is not finite (the function objects "
+                                  "at t = " +
+                                  core::formatNumber(t) + " s)");
+        }
         gatherOnMaster(set, gathered_);
         std::optional<std::string> failure;
         const auto sum = [&](std::vector<double>& row) {
@@ -171,8 +182,8 @@ public:
         };
         try {
             functions.executeParallel(t, force, gathered_, set, owned_, comm_.isMaster(), sum);
-        } catch (const std::exception& e) {
-            failure = e.what(); // rank 0's files; the sums were collective on every rank
+        } catch (const core::OutputError& e) {
+            failure = e.what(); // rank 0's files, after every object's (collective) sums
         }
         if (const auto message = comm_.first(failure)) {
             throw core::OutputError(*message);
@@ -259,13 +270,19 @@ private:
     void moveToOwners(Set& set, bool newCuts, std::vector<T>&... fields) {
         std::vector<int> destination(owned_);
         if (newCuts) {
-            destination = decomposition_.partition(
-                {set.position.data()->data(), owned_ * static_cast<std::size_t>(Dim)});
+            destination =
+                decomposition_.partition({reinterpret_cast<const double*>(set.position.data()),
+                                          owned_ * static_cast<std::size_t>(Dim)});
             ++repartitions_;
         } else {
             for (std::size_t i = 0; i < owned_; ++i) {
                 destination[i] = decomposition_.owner(set.position[i].data());
             }
+        }
+        for (int& d : destination) {
+            // A position that is not finite has no owner: it stays, and the step's blow-up
+            // check names it.
+            d = d >= 0 && d < comm_.size() ? d : comm_.rank();
         }
         std::int64_t leaving = 0;
         for (const int d : destination) {

@@ -133,15 +133,19 @@ int timeLoop(StepSolver& solver, const RunSettings& settings, const std::filesys
             throw; // a function object's file could not be written: not a blow-up
         } catch (const CollectiveError& e) {
             bad = e.what(); // every rank has it
-        } catch (const std::runtime_error& e) {
+        } catch (const std::exception& e) {
             if (ranks) {
-                // This rank alone: the others wait for it in the step, so the run ends here.
+                // This rank alone (any error, a failed allocation too): the others wait for it
+                // in the step, so the run ends here.
                 std::fprintf(stderr,
                              "Error: rank %d, in the step from t = %s s: %s\nThe parallel run "
                              "stops without writing its state.\n",
                              ranks->rank(), core::formatNumber(t).c_str(), e.what());
                 std::fflush(stderr);
                 MPI_Abort(ranks->handle(), 2);
+            }
+            if (dynamic_cast<const std::runtime_error*>(&e) == nullptr) {
+                throw;
             }
             // A step that cannot go on (a position that is not finite reaching the neighbour
             // search, a particle far out of the domain) is a blow-up too: the last good state

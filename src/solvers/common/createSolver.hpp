@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 namespace sluice::solvers {
@@ -33,15 +34,26 @@ std::unique_ptr<StepSolver> createSolver(const std::filesystem::path& caseDir,
                                          const SetupMode& mode) {
     const auto withDimension = [&]<int Dim>() {
         auto data = loadCase<Dim>(caseDir, sph, mode);
+        std::optional<std::string> failure;
         if (!mode.checkOnly && writesCaseFiles(mode.parallel)) {
             // What a killed run left: its staging copies go, and the .pvd lists exactly the
             // time directories there are (a kill between a directory's rename and the .pvd's
-            // left the newest one unlisted).
-            io::removeStaleStaging(caseDir);
-            io::writePvd(caseDir);
+            // left the newest one unlisted). In a parallel run rank 0 does it, and says how
+            // it went to the others before any of them goes on.
+            try {
+                io::removeStaleStaging(caseDir);
+                io::writePvd(caseDir);
+            } catch (const std::exception& e) {
+                if (!mode.parallel) {
+                    throw;
+                }
+                failure = e.what();
+            }
         }
         if (mode.parallel) {
-            parallel::Communicator().barrier();
+            if (const auto message = parallel::Communicator().first(failure)) {
+                throw core::OutputError(*message);
+            }
         }
         return createSolver<Solver, Dim>(std::move(data), log);
     };
