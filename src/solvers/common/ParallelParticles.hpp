@@ -28,6 +28,7 @@
 #include "parallel/Halo.hpp"
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
+#include "solvers/common/Diagnostics.hpp"
 #include "solvers/common/Outflow.hpp"
 #include "solvers/common/StepSolver.hpp"
 
@@ -38,6 +39,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sluice::solvers {
@@ -360,6 +362,45 @@ void writeParallelTimeDirectory(const parallel::Communicator& comm,
     }
     staging.clear(); // publishing removes it on failure
     agree();
+}
+
+/// What both solvers do whether they run serially (`parallel` null) or on ranks.
+/// The particles of the run, all and fluid: this rank's first `owned`, over every rank.
+template <int Dim>
+std::pair<std::size_t, std::size_t> runParticleCounts(const ParallelParticles<Dim>* parallel,
+                                                      const particles::ParticleSet<Dim>& set,
+                                                      std::size_t owned) {
+    auto fluid = static_cast<std::int64_t>(fluidCount(set, owned));
+    auto all = static_cast<std::int64_t>(owned);
+    if (parallel) {
+        fluid = parallel->communicator().sum(fluid);
+        all = parallel->communicator().sum(all);
+    }
+    return {static_cast<std::size_t>(all), static_cast<std::size_t>(fluid)};
+}
+
+/// The time directory of a state: io::writeTimeDirectory, or every rank's owned particles.
+template <int Dim>
+void writeRunState(const ParallelParticles<Dim>* parallel, const std::filesystem::path& caseDir,
+                   double time, const particles::ParticleSet<Dim>& set, std::size_t owned,
+                   double particleSpacing, const io::Extras& extras) {
+    if (parallel) {
+        writeParallelTimeDirectory<Dim>(parallel->communicator(), caseDir, time, set, owned,
+                                        particleSpacing, extras);
+    } else {
+        io::writeTimeDirectory<Dim>(caseDir, time, set, particleSpacing, extras);
+    }
+}
+
+/// The function objects due at t: serially, or as ParallelParticles::executeFunctions.
+template <int Dim, class Functions>
+void executeRunFunctions(ParallelParticles<Dim>* parallel, Functions& functions, double t,
+                         const particles::ParticleSet<Dim>& set, bool force) {
+    if (parallel) {
+        parallel->executeFunctions(functions, t, set, force);
+    } else {
+        functions.execute(t, set, force);
+    }
 }
 
 } // namespace sluice::solvers

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ostream>
+#include <tuple>
 
 namespace sluice::iisph {
 
@@ -125,16 +126,8 @@ void IisphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::countParticles() {
-    const std::size_t owned = ownedCount();
-    std::size_t fluid = solvers::fluidCount(set_, owned);
-    std::size_t all = owned;
-    if (parallel_) {
-        const auto& comm = parallel_->communicator();
-        fluid = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(fluid)));
-        all = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(all)));
-    }
-    fluidCount_ = fluid;
-    particleCount_ = all;
+    std::tie(particleCount_, fluidCount_) =
+        solvers::runParticleCounts(parallel_.get(), set_, ownedCount());
 }
 
 template <int Dim, class Kernel>
@@ -153,23 +146,14 @@ RankExchange<Dim> IisphSolver<Dim, Kernel>::rankExchange() const {
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::executeFunctions(bool force) {
-    if (parallel_) {
-        parallel_->executeFunctions(*functions_, time_, set_, force);
-    } else {
-        functions_->execute(time_, set_, force);
-    }
+    solvers::executeRunFunctions(parallel_.get(), *functions_, time_, set_, force);
 }
 
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::writeState(const fs::path& caseDir, double time,
                                           const particles::ParticleSet<Dim>& set, std::size_t owned,
                                           const io::Extras& extras) const {
-    if (parallel_) {
-        solvers::writeParallelTimeDirectory<Dim>(parallel_->communicator(), caseDir, time, set,
-                                                 owned, dx_, extras);
-    } else {
-        io::writeTimeDirectory<Dim>(caseDir, time, set, dx_, extras);
-    }
+    solvers::writeRunState(parallel_.get(), caseDir, time, set, owned, dx_, extras);
 }
 
 template <int Dim, class Kernel>

@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdio>
 #include <ostream>
+#include <tuple>
 
 namespace sluice::wcsph {
 
@@ -129,16 +130,8 @@ void WcsphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::countParticles() {
-    const std::size_t owned = ownedCount();
-    std::size_t fluid = solvers::fluidCount(set_, owned);
-    std::size_t all = owned;
-    if (parallel_) {
-        const auto& comm = parallel_->communicator();
-        fluid = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(fluid)));
-        all = static_cast<std::size_t>(comm.sum(static_cast<std::int64_t>(all)));
-    }
-    fluidCount_ = fluid;
-    particleCount_ = all;
+    std::tie(particleCount_, fluidCount_) =
+        solvers::runParticleCounts(parallel_.get(), set_, ownedCount());
 }
 
 template <int Dim, class Kernel>
@@ -402,11 +395,7 @@ void WcsphSolver<Dim, Kernel>::advance(double dt, double newTime) {
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::executeFunctions(bool force) {
-    if (parallel_) {
-        parallel_->executeFunctions(*functions_, time_, set_, force);
-    } else {
-        functions_->execute(time_, set_, force);
-    }
+    solvers::executeRunFunctions(parallel_.get(), *functions_, time_, set_, force);
 }
 
 template <int Dim, class Kernel>
@@ -793,12 +782,7 @@ template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::writeState(const fs::path& caseDir, double time,
                                           const particles::ParticleSet<Dim>& set, std::size_t owned,
                                           const io::Extras& extras) const {
-    if (parallel_) {
-        solvers::writeParallelTimeDirectory<Dim>(parallel_->communicator(), caseDir, time, set,
-                                                 owned, dx_, extras);
-    } else {
-        io::writeTimeDirectory<Dim>(caseDir, time, set, dx_, extras);
-    }
+    solvers::writeRunState(parallel_.get(), caseDir, time, set, owned, dx_, extras);
 }
 
 template <int Dim, class Kernel>

@@ -10,24 +10,9 @@
 # flow develops: 3.7e-16 m at 0.05 s, 1.9e-14 at 0.07 s, 8e-12 at 0.1 s (2 ranks, the same
 # pressure iterations in every step), so the comparison stops at 0.05 s. Bounds: 1e-12 m, 1e-10 m/s, 1e-9 of
 # the largest pressure; the function objects' rows within 1e-9 of each column's size.
-set -euo pipefail
-src="${SLUICE_DIR:?}"
-here="$(dirname "$(readlink -f "$0")")"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-fail() { echo "FAILED: $*"; exit 1; }
-passed=0
-ok() { echo "ok   $*"; passed=$((passed + 1)); }
-mpi() { # mpi N DIR LOG
-    (cd "$2" && timeout 300 mpirun --oversubscribe -np "$1" iisphSolver -parallel > "$3" 2>&1)
-}
+solver=iisph
 bounds="1e-12 1e-10 1e-9"
-same() { # same A B WHAT
-    local out
-    out=$(/usr/bin/python3 "$here/compare.py" "$1" "$2" $bounds) || fail "$3: $out"
-    ok "$3: $out"
-}
+. "$(dirname "$(readlink -f "$0")")/common.sh"
 prepare() { # prepare DIR TUTORIAL ENDTIME WRITEINTERVAL [keepFunctions]
     cp -r "$src/tutorials/iisph/$2" "$1"
     (cd "$1" && ./Allclean >/dev/null && particleGen >/dev/null)

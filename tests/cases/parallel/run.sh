@@ -18,26 +18,9 @@
 # SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
 # the .pvd of a parallel run (Xvfb: the test takes the xvfb lock); reconstructCase merges the
 # pieces into the serial particles.vtp.
-set -euo pipefail
-src="${SLUICE_DIR:?}"
-here="$(dirname "$(readlink -f "$0")")"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMP_NUM_THREADS=1
-mpi() { # mpi N DIR LOG ARGS...: wcsphSolver -parallel on N ranks in DIR
-    local n=$1 dir=$2 log=$3
-    shift 3
-    (cd "$dir" && timeout 300 mpirun --oversubscribe -np "$n" wcsphSolver -parallel "$@" > "$log" 2>&1)
-}
-fail() { echo "FAILED: $*"; exit 1; }
-passed=0
-ok() { echo "ok   $*"; passed=$((passed + 1)); }
+solver=wcsph
 bounds="1e-13 1e-11 1e-10"
-same() { # same A B WHAT
-    local out
-    out=$(/usr/bin/python3 "$here/compare.py" "$1" "$2" $bounds) || fail "$3: $out"
-    ok "$3: $out"
-}
+. "$(dirname "$(readlink -f "$0")")/common.sh"
 
 # prepare DIR TUTORIAL ENDTIME WRITEINTERVAL: the tutorial without its function objects.
 prepare() {
@@ -114,19 +97,19 @@ mpi 3 "$work/couette3" log || { tail -5 "$work/couette3/log"; fail "the Couette 
 same "$work/couetteSerial/0.02/particles.vtp" "$work/couette3/0.02/particles.pvtp" "moving plate (couette2D), 3 ranks against serial"
 
 # --- a splash: particles leaving the allowed region are removed on their ranks, listed by rank 0 -
-for solver in wcsph iisph; do
-    cp -r "$src/tests/cases/outflow/jet" "$work/jet-$solver"
-    sed -i "s/^solver: wcsph/solver: $solver/" "$work/jet-$solver/system/sphDict"
-    (cd "$work/jet-$solver" && particleGen > /dev/null 2>&1)
-    cp -r "$work/jet-$solver" "$work/jet-$solver-2"
-    (cd "$work/jet-$solver" && "${solver}Solver" > log 2>&1) || fail "the serial $solver jet"
-    (cd "$work/jet-$solver-2" && timeout 300 mpirun --oversubscribe -np 2 "${solver}Solver" -parallel > log 2>&1) ||
-        { tail -5 "$work/jet-$solver-2/log"; fail "the $solver jet on 2 ranks"; }
-    grep -aq "^Removed 16 fluid particles since t = 0" "$work/jet-$solver-2/log" || fail "$solver jet on 2 ranks: not 16 removed"
-    out=$(/usr/bin/python3 "$here/compareRows.py" "$work/jet-$solver/postProcessing" "$work/jet-$solver-2/postProcessing" 1e-10) ||
-        { echo "$out"; fail "$solver jet on 2 ranks: other rows"; }
-    same "$work/jet-$solver/0.12/particles.vtp" "$work/jet-$solver-2/0.12/particles.pvtp" \
-        "$solver jet, 16 of its particles removed, 2 ranks against serial ($(echo "$out" | tr '\n' ';'))"
+for jet in wcsph iisph; do
+    cp -r "$src/tests/cases/outflow/jet" "$work/jet-$jet"
+    sed -i "s/^solver: wcsph/solver: $jet/" "$work/jet-$jet/system/sphDict"
+    (cd "$work/jet-$jet" && particleGen > /dev/null 2>&1)
+    cp -r "$work/jet-$jet" "$work/jet-$jet-2"
+    (cd "$work/jet-$jet" && "${jet}Solver" > log 2>&1) || fail "the serial $jet jet"
+    (cd "$work/jet-$jet-2" && timeout 300 mpirun --oversubscribe -np 2 "${jet}Solver" -parallel > log 2>&1) ||
+        { tail -5 "$work/jet-$jet-2/log"; fail "the $jet jet on 2 ranks"; }
+    grep -aq "^Removed 16 fluid particles since t = 0" "$work/jet-$jet-2/log" || fail "$jet jet on 2 ranks: not 16 removed"
+    out=$(/usr/bin/python3 "$here/compareRows.py" "$work/jet-$jet/postProcessing" "$work/jet-$jet-2/postProcessing" 1e-10) ||
+        { echo "$out"; fail "$jet jet on 2 ranks: other rows"; }
+    same "$work/jet-$jet/0.12/particles.vtp" "$work/jet-$jet-2/0.12/particles.pvtp" \
+        "$jet jet, 16 of its particles removed, 2 ranks against serial ($(echo "$out" | tr '\n' ';'))"
 done
 
 # --- reconstructCase: one serial particles.vtp of the pieces ----------------------------------
