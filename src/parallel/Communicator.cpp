@@ -46,16 +46,20 @@ double Communicator::min(double x) const {
     return y;
 }
 
-double Communicator::sum(double x) const {
-    // Gathered and added in rank order, so that the sum does not depend on the reduction tree
-    // MPI picks: a run on N ranks gives the same bits every time.
-    std::vector<double> all(static_cast<std::size_t>(size_));
-    MPI_Allgather(&x, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm_);
+double sumInRankOrder(MPI_Comm comm, double x) {
+    int size = 1;
+    MPI_Comm_size(comm, &size);
+    std::vector<double> all(static_cast<std::size_t>(size));
+    MPI_Allgather(&x, 1, MPI_DOUBLE, all.data(), 1, MPI_DOUBLE, comm);
     double s = 0.0;
     for (const double v : all) {
         s += v;
     }
     return s;
+}
+
+double Communicator::sum(double x) const {
+    return sumInRankOrder(comm_, x);
 }
 
 std::int64_t Communicator::sum(std::int64_t x) const {

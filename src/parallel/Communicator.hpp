@@ -16,6 +16,10 @@
 
 namespace sluice::parallel {
 
+/// Collective: x of every rank of comm added in rank order, so that the sum does not depend on
+/// the reduction tree MPI picks: a run on N ranks gives the same bits every time.
+double sumInRankOrder(MPI_Comm comm, double x);
+
 class MpiSession {
 public:
     MpiSession(int& argc, char**& argv);

@@ -16,5 +16,5 @@ target_link_libraries(sluice_solvers PUBLIC sluice::core sluice::io sluice::part
                                             sluice::kernels sluice::models sluice::integration
                                             sluice::postprocessing sluice::parallel)
 target_link_libraries(sluice_solvers PRIVATE SUNDIALS::sunlinsolpcg_shared SUNDIALS::sunlinsolspgmr_shared
-                                             SUNDIALS::nvecopenmp_shared)
+                                             SUNDIALS::nvecopenmp_shared SUNDIALS::nvecmpiplusx_shared)
 sluice_set_warnings(sluice_solvers)

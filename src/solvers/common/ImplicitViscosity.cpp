@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 // The SUNDIALS side of ImplicitViscosity: the context, the vectors that wrap the particle
-// arrays (no copies), and SUNLinSol_PCG and SUNLinSol_SPGMR with the operator and the
-// preconditioner as callbacks.
+// arrays (no copies; in a parallel run SUNDIALS' MPI vector over the owned particles' part),
+// and SUNLinSol_PCG and SUNLinSol_SPGMR with the operator and the preconditioner as callbacks.
 
 #include "ImplicitViscosity.hpp"
 
 #include "core/Parallel.hpp"
+#include "solvers/common/ParallelParticles.hpp"
 #include "solvers/common/SundialsSupport.hpp"
 
+#include <nvector/nvector_mpiplusx.h>
 #include <nvector/nvector_openmp.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_pcg.h>
@@ -41,43 +43,86 @@ ImplicitViscosity<Dim>::ImplicitViscosity(Settings settings)
 
 template <int Dim>
 ImplicitViscosity<Dim>::~ImplicitViscosity() {
+    destroyVectors();
+    SUNContext_Free(&context_);
+}
+
+template <int Dim>
+void ImplicitViscosity<Dim>::destroyVectors() {
     for (SUNLinearSolver s : {pcg_, gmres_}) {
         if (s) {
             SUNLinSolFree(s);
         }
     }
+    pcg_ = gmres_ = nullptr;
     for (N_Vector v : {x_, b_, scale_}) {
         if (v) {
             N_VDestroy(v);
         }
     }
-    SUNContext_Free(&context_);
+    x_ = b_ = scale_ = nullptr;
+    for (N_Vector v : local_) { // an MPI vector does not own its local part
+        N_VDestroy(v);
+    }
+    local_.clear();
 }
 
 template <int Dim>
-void ImplicitViscosity<Dim>::ensureSize(std::size_t n) {
+std::size_t ImplicitViscosity<Dim>::rowCount(std::size_t n) const {
+    return ranks_ ? ranks_->owned() : n;
+}
+
+template <int Dim>
+const typename ImplicitViscosity<Dim>::Vec* ImplicitViscosity<Dim>::withGhosts(const Vec* v,
+                                                                               std::size_t n) {
+    if (!ranks_) {
+        return v;
+    }
+    iterate_.resize(n);
+    std::copy(v, v + size_, iterate_.begin());
+    ranks_->refresh(iterate_);
+    return iterate_.data();
+}
+
+template <int Dim>
+void ImplicitViscosity<Dim>::refreshGhosts(std::vector<Vec>& v) const {
+    if (ranks_) {
+        ranks_->refresh(v);
+    }
+}
+
+template <int Dim>
+void ImplicitViscosity<Dim>::ensureSize(std::size_t n, std::size_t rows) {
     rhs_.resize(n);
     inverseMass_.resize(n);
     inverseBlock_.resize(n);
-    if (n == size_ && pcg_) {
+    // Making an MPI vector is collective (it sums the ranks' lengths): in a parallel run every
+    // rank makes its vectors again when one rank's rows changed.
+    const bool changed = rows != size_ || !pcg_;
+    if (ranks_ ? !ranks_->communicator().any(changed) : !changed) {
         return;
     }
-    if (pcg_) {
-        SUNLinSolFree(pcg_);
-        SUNLinSolFree(gmres_);
-        for (N_Vector v : {x_, b_, scale_}) {
-            N_VDestroy(v);
-        }
-    }
-    size_ = n;
-    const auto length = static_cast<sunindextype>(Dim * n);
+    destroyVectors();
+    size_ = rows;
+    const auto length = static_cast<sunindextype>(Dim * rows);
     const int threads = omp_get_max_threads();
-    x_ = N_VMake_OpenMP(length, nullptr, threads, context_);
-    b_ = N_VMake_OpenMP(length, data(rhs_), threads, context_);
-    scale_ = N_VMake_OpenMP(length, data(inverseMass_), threads, context_);
-    for (N_Vector v : {x_, b_, scale_}) {
-        v->ops->nvdotprod = orderedDotProduct; // clones (the solvers' work vectors) inherit it
-    }
+    // A vector over the rows of data, the OpenMP vector itself or, over the ranks, the MPI
+    // vector with it as its local part. Its dot product is summed in a fixed order (over the
+    // ranks in rank order); clones (the Krylov solvers' work vectors) inherit it.
+    const auto make = [&](double* data) {
+        N_Vector v = N_VMake_OpenMP(length, data, threads, context_);
+        if (ranks_) {
+            local_.push_back(v);
+            v = N_VMake_MPIPlusX(ranks_->communicator().handle(), v, context_);
+            v->ops->nvdotprod = sundials::rankOrderedDotProduct;
+        } else {
+            v->ops->nvdotprod = orderedDotProduct;
+        }
+        return v;
+    };
+    x_ = make(nullptr);
+    b_ = make(data(rhs_));
+    scale_ = make(data(inverseMass_));
     pcg_ = SUNLinSol_PCG(b_, SUN_PREC_BOTH, settings_.maxIterations, context_);
     // GMRES keeps a Krylov basis of at most 50 vectors and restarts to reach maxIterations.
     const int basis = std::min(settings_.maxIterations, 50);
@@ -123,15 +168,18 @@ template <int Dim>
 typename ImplicitViscosity<Dim>::Result
 ImplicitViscosity<Dim>::runKrylov(particles::ParticleSet<Dim>& set, WallVelocity walls) {
     // The vectors wrap the arrays as they are now (a reorder swaps their storage).
-    N_VSetArrayPointer_OpenMP(data(set.velocity), x_);
-    N_VSetArrayPointer_OpenMP(data(rhs_), b_);
-    N_VSetArrayPointer_OpenMP(data(inverseMass_), scale_);
-    // ||rhs|| over the fluid, in velocity units (rhs / m).
+    N_VSetArrayPointer(data(set.velocity), x_);
+    N_VSetArrayPointer(data(rhs_), b_);
+    N_VSetArrayPointer(data(inverseMass_), scale_);
+    // ||rhs|| over the fluid, in velocity units (rhs / m), over the rows of every rank.
     const auto n = static_cast<std::ptrdiff_t>(size_);
-    const double norm2 = core::orderedSum(n, [&](std::ptrdiff_t a) {
+    double norm2 = core::orderedSum(n, [&](std::ptrdiff_t a) {
         return set.kindOf(a) == particles::Kind::fluid ? (rhs_[a] / set.mass[a]).squaredNorm()
                                                        : 0.0;
     });
+    if (ranks_) {
+        norm2 = ranks_->communicator().sum(norm2);
+    }
     Result r;
     const double norm = std::sqrt(norm2);
     if (norm == 0.0) {

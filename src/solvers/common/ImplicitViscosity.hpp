@@ -32,6 +32,13 @@
 // stops when ||(I - dt L) v - rhs||_2 <= tolerance ||rhs||_2 over the fluid (SUNDIALS' residual
 // scaled by 1/m) or after maxIterations. Wall rows are the identity: walls keep their velocity.
 //
+// In a parallel run (runOnRanks) the unknowns are the owned particles' velocities, [0, owned),
+// in SUNDIALS' MPI vector (nvector_mpiplusx over its OpenMP vector), with every dot product
+// summed over the particles in a fixed order and then over the ranks in rank order. Each
+// application of the operator first gives the ghosts their owners' entries of the iterate (and,
+// with mirrored walls, of the walls' mirrored part), so that an owned row reads its neighbours
+// across the rank boundary; the solution's ghosts are refreshed at the end.
+//
 // Example specification (system/sphDict):
 //   viscosity:
 //     model: morris            # or cleary
@@ -59,6 +66,9 @@ struct _generic_SUNLinearSolver;
 struct _SUNContext;
 
 namespace sluice::solvers {
+
+template <int Dim>
+class ParallelParticles;
 
 template <int Dim>
 class ImplicitViscosity {
@@ -169,10 +179,22 @@ public:
     /// The viscous acceleration (v^{n+1} - v*) / dt of the last step, per particle (the warm
     /// start), for a restart that continues bit for bit.
     const std::vector<Vec>& lastChange() const { return change_; }
-    /// The same as the time directory's array viscousAcceleration, and back.
-    static io::ExtraArray toExtraArray(const std::vector<Vec>& change) {
-        io::ExtraArray a{"viscousAcceleration", 3, std::vector<double>(3 * change.size(), 0.0)};
-        for (std::size_t i = 0; i < change.size(); ++i) {
+    /// The warm start of the set's n particles (zero where there was none), for a parallel
+    /// run's particles to carry to their new ranks and to their ghosts.
+    std::vector<Vec>& warmStart(std::size_t n) {
+        if (change_.size() != n) {
+            change_.assign(n, Vec::Zero());
+        }
+        return change_;
+    }
+    /// Solves over the ranks of a parallel run: the rows of its owned particles, the ghosts'
+    /// entries from their owners (see the header comment).
+    void runOnRanks(const ParallelParticles<Dim>* ranks) { ranks_ = ranks; }
+    /// The first count particles' change as the time directory's array viscousAcceleration,
+    /// and back.
+    static io::ExtraArray toExtraArray(const std::vector<Vec>& change, std::size_t count) {
+        io::ExtraArray a{"viscousAcceleration", 3, std::vector<double>(3 * count, 0.0)};
+        for (std::size_t i = 0; i < count; ++i) {
             for (int k = 0; k < Dim; ++k) {
                 a.values[3 * i + static_cast<std::size_t>(k)] = change[i][k];
             }
@@ -200,16 +222,27 @@ private:
     static int applyOperator(void* self, _generic_N_Vector* v, _generic_N_Vector* z);
     static int applyPreconditioner(void* self, _generic_N_Vector* r, _generic_N_Vector* z,
                                    double tol, int type);
-    void ensureSize(std::size_t n);
+    /// The rows of a set of n particles: all of them, or a parallel run's owned ones.
+    std::size_t rowCount(std::size_t n) const;
+    void ensureSize(std::size_t n, std::size_t rows);
+    void destroyVectors();
+    /// The iterate v over the rows with the ghosts' entries after them: v itself in a serial
+    /// run, otherwise a copy with the ghosts refreshed.
+    const Vec* withGhosts(const Vec* v, std::size_t n);
+    /// The ghosts' entries of v become their owners' (nothing in a serial run).
+    void refreshGhosts(std::vector<Vec>& v) const;
 
     Settings settings_;
     _SUNContext* context_ = nullptr;
     _generic_SUNLinearSolver* pcg_ = nullptr;
     _generic_SUNLinearSolver* gmres_ = nullptr;
-    _generic_N_Vector* x_ = nullptr;     ///< wraps set.velocity
-    _generic_N_Vector* b_ = nullptr;     ///< wraps rhs_
-    _generic_N_Vector* scale_ = nullptr; ///< wraps inverseMass_
-    std::size_t size_ = 0;
+    _generic_N_Vector* x_ = nullptr;        ///< wraps set.velocity
+    _generic_N_Vector* b_ = nullptr;        ///< wraps rhs_
+    _generic_N_Vector* scale_ = nullptr;    ///< wraps inverseMass_
+    std::vector<_generic_N_Vector*> local_; ///< a parallel run's: the MPI vectors' local parts
+    std::size_t size_ = 0;                  ///< the rows
+    const ParallelParticles<Dim>* ranks_ = nullptr;
+    std::vector<Vec> iterate_; ///< a parallel run's iterate with its ghosts (withGhosts)
 
     std::vector<std::size_t> start_; ///< n + 1 offsets into entry_
     std::vector<double> entry_;      ///< fluid rows: c_ab; wall rows (mirrored): W_wf / sum W
@@ -231,14 +264,16 @@ void ImplicitViscosity<Dim>::prepareRows(const particles::ParticleSet<Dim>& set,
                                          const Kernel& W, WallVelocity walls,
                                          const std::vector<Vec>& wallVelocity) {
     const std::size_t n = set.size();
+    const std::size_t rows = rowCount(n);
     mirrored_ = walls == WallVelocity::mirrored;
     wallVelocity_ = &wallVelocity;
-    ensureSize(n);
-    // Offsets of the rows' entries: every fluid row, and the wall rows when mirrored.
+    ensureSize(n, rows);
+    // Offsets of the rows' entries: every fluid row, and the wall rows when mirrored (a
+    // parallel run's ghosts have none).
     start_.resize(n + 1);
     start_[0] = 0;
     for (std::size_t i = 0; i < n; ++i) {
-        const bool listed = mirrored_ || set.kindOf(i) == particles::Kind::fluid;
+        const bool listed = i < rows && (mirrored_ || set.kindOf(i) == particles::Kind::fluid);
         start_[i + 1] = start_[i] + (listed ? search.neighbours(i).size() : 0);
     }
     entry_.resize(start_[n]);
@@ -246,7 +281,7 @@ void ImplicitViscosity<Dim>::prepareRows(const particles::ParticleSet<Dim>& set,
         return;
     }
     // The walls' mirror weights W_wf / sum_f W_wf.
-    const auto m = static_cast<std::ptrdiff_t>(n);
+    const auto m = static_cast<std::ptrdiff_t>(rows);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t w = 0; w < m; ++w) {
         if (set.kindOf(w) == particles::Kind::fluid) {
@@ -274,7 +309,7 @@ ImplicitViscosity<Dim>::solve(particles::ParticleSet<Dim>& set,
                               const Viscosity& model, WallVelocity walls,
                               const std::vector<Vec>& wallVelocity, double dt) {
     prepareRows(set, search, W, walls, wallVelocity);
-    const auto m = static_cast<std::ptrdiff_t>(set.size());
+    const auto m = static_cast<std::ptrdiff_t>(size_);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < m; ++a) {
         if (set.kindOf(a) != particles::Kind::fluid) {
@@ -306,7 +341,7 @@ ImplicitViscosity<Dim>::solveRows(particles::ParticleSet<Dim>& set,
     }
     wallLinear_.assign(n, Vec::Zero());
     scratch_.resize(n);
-    const auto m = static_cast<std::ptrdiff_t>(n);
+    const auto m = static_cast<std::ptrdiff_t>(size_); // the rows: prepareRows set them
     const auto isFluid = [&](std::size_t i) { return set.kindOf(i) == particles::Kind::fluid; };
     // The right-hand side, the preconditioner blocks, v* (to form the change) and the warm start.
 #pragma omp parallel for schedule(static)
@@ -324,7 +359,8 @@ ImplicitViscosity<Dim>::solveRows(particles::ParticleSet<Dim>& set,
         scratch_[a] = set.velocity[a];
         set.velocity[a] += dt * change_[a]; // warm start
     }
-    operator_ = [&, dt, mirrored](const Vec* v, Vec* z) {
+    operator_ = [&, dt, mirrored](const Vec* iterate, Vec* z) {
+        const Vec* v = withGhosts(iterate, n);
         if (mirrored) {
             // The part of the walls' no-slip velocity that the fluid's v sets.
 #pragma omp parallel for schedule(static)
@@ -339,6 +375,7 @@ ImplicitViscosity<Dim>::solveRows(particles::ParticleSet<Dim>& set,
                 }
                 wallLinear_[w] = -sum;
             }
+            refreshGhosts(wallLinear_);
         }
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t a = 0; a < m; ++a) {
@@ -360,6 +397,7 @@ ImplicitViscosity<Dim>::solveRows(particles::ParticleSet<Dim>& set,
         }
     };
     const Result result = runKrylov(set, walls);
+    refreshGhosts(set.velocity);
 #pragma omp parallel for schedule(static)
     for (std::ptrdiff_t a = 0; a < m; ++a) {
         change_[a] = isFluid(a) ? Vec((set.velocity[a] - scratch_[a]) / dt) : Vec::Zero();
@@ -384,6 +422,18 @@ struct ImplicitRows {
     }
     void finish(const Sums& row, std::size_t a) const { implicit.finishRow(row, a); }
 };
+
+/// Calls f(the warm start of the set's n particles) with an implicit viscous step, f() without
+/// one: what a parallel run's particles carry to their new ranks and to their ghosts besides
+/// their own fields (ParallelParticles' distribute, migrate, appendGhosts, removeEscaped).
+template <int Dim, class F>
+void withWarmStart(ImplicitViscosity<Dim>* implicit, std::size_t n, F&& f) {
+    if (implicit) {
+        f(implicit->warmStart(n));
+    } else {
+        f();
+    }
+}
 
 /// No implicit viscous step: no rows to form.
 struct NoImplicitRows {

@@ -72,7 +72,11 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     setIncompressibleMasses();
     sigma_ = latticeKernelSum() * std::pow(dx_, Dim);
     if (parallel_) {
-        parallel_->distribute(set_);
+        if (implicitViscosity_) {
+            implicitViscosity_->runOnRanks(parallel_.get());
+        }
+        solvers::withWarmStart(implicitViscosity_.get(), set_.size(),
+                               [&](auto&... warm) { parallel_->distribute(set_, warm...); });
         fields_.resize(set_.size());
         viscousVelocity_.assign(set_.size(), Vec::Zero());
     }
@@ -115,9 +119,6 @@ void IisphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
     const auto& sph = data.sph;
     const std::string notYet = " is not yet available in a parallel run (-parallel); run the "
                                "case serially, or without it";
-    if (sph.viscosity.solution == "implicit") {
-        solvers::failAtKey(sph, "viscosity", "solution", "implicit viscosity" + notYet);
-    }
     if (!sph.pressureSolver.freeSurface) {
         solvers::failAtKey(sph, "pressureSolver", "freeSurface",
                            "the projection of a box without a free surface" + notYet);
@@ -354,7 +355,11 @@ void IisphSolver<Dim, Kernel>::advance(double dt, double newTime) {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::removeEscapedParticles() {
     if (parallel_) {
-        if (parallel_->removeEscaped(outflow_, set_, time_)) {
+        bool removed = false;
+        solvers::withWarmStart(implicitViscosity_.get(), set_.size(), [&](auto&... warm) {
+            removed = parallel_->removeEscaped(outflow_, set_, time_, warm...);
+        });
+        if (removed) {
             if (functions_) {
                 functions_->setRemovedMass(outflow_.totals().mass);
             }
@@ -394,10 +399,15 @@ void IisphSolver<Dim, Kernel>::updateNeighbours() {
         // The owned particles to their ranks, in cell order there, then the ghosts after them:
         // only the owned particles get lists (doc/parallel.md).
         wroteState_ = false;
-        parallel_->migrate(set_);
+        solvers::withWarmStart(implicitViscosity_.get(), set_.size(),
+                               [&](auto&... warm) { parallel_->migrate(set_, warm...); });
         search_.build(set_.position);
         set_.reorder(search_.cellOrder(), gather_);
-        parallel_->appendGhosts(set_);
+        if (implicitViscosity_) {
+            implicitViscosity_->reorder(search_.cellOrder(), gather_);
+        }
+        solvers::withWarmStart(implicitViscosity_.get(), set_.size(),
+                               [&](auto&... warm) { parallel_->appendGhosts(set_, warm...); });
         search_.build(set_.position);
         search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
         fields_.resize(set_.size());
@@ -586,14 +596,14 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::write(const fs::path& caseDir) const {
     wroteState_ = true;
     writeState(caseDir, time_, set_, ownedCount(),
-               extras(set_,
+               extras(set_, ownedCount(),
                       implicitViscosity_ ? implicitViscosity_->lastChange() : std::vector<Vec>{},
                       outflow_.totals()));
 }
 
 template <int Dim, class Kernel>
 io::Extras
-IisphSolver<Dim, Kernel>::extras(const particles::ParticleSet<Dim>& set,
+IisphSolver<Dim, Kernel>::extras(const particles::ParticleSet<Dim>& set, std::size_t count,
                                  const std::vector<Vec>& change,
                                  const typename solvers::Outflow<Dim>::Totals& removed) const {
     io::Extras e;
@@ -602,7 +612,7 @@ IisphSolver<Dim, Kernel>::extras(const particles::ParticleSet<Dim>& set,
     e.regions = regions_;
     outflow_.addTo(e, removed);
     if (implicitViscosity_ && change.size() == set.size()) {
-        e.arrays.push_back(solvers::ImplicitViscosity<Dim>::toExtraArray(change));
+        e.arrays.push_back(solvers::ImplicitViscosity<Dim>::toExtraArray(change, count));
     }
     return e;
 }
@@ -621,7 +631,7 @@ void IisphSolver<Dim, Kernel>::keepGoodState() {
 template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::writeGoodState(const fs::path& caseDir) const {
     writeState(caseDir, goodTime_, goodSet_, goodOwned_,
-               extras(goodSet_, goodViscousChange_, goodRemoved_));
+               extras(goodSet_, goodOwned_, goodViscousChange_, goodRemoved_));
 }
 
 std::unique_ptr<solvers::StepSolver> createIisphSolver(const fs::path& caseDir,

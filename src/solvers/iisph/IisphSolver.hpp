@@ -120,8 +120,10 @@ private:
     /// Neighbour b's term in dv_i/dt (forces): pressure and viscous parts.
     typename postprocessing::Physics<Dim>::PairAcceleration pairAcceleration(std::size_t i,
                                                                              std::size_t b) const;
-    /// What a time directory holds beside the contract: regions, the viscous warm start.
-    io::Extras extras(const particles::ParticleSet<Dim>& set, const std::vector<Vec>& change,
+    /// What a time directory holds beside the contract: regions, the viscous warm start of the
+    /// first count particles (a parallel run's owned ones).
+    io::Extras extras(const particles::ParticleSet<Dim>& set, std::size_t count,
+                      const std::vector<Vec>& change,
                       const typename solvers::Outflow<Dim>::Totals& removed) const;
 
     /// sum of W over a full lattice of spacing dx around one site, itself included.

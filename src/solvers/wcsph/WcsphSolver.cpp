@@ -78,7 +78,12 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
                                              });
     startArrays(data);
     if (parallel_) {
-        parallel_->distribute(set_, acceleration_, densityRate_);
+        if (implicitViscosity_) {
+            implicitViscosity_->runOnRanks(parallel_.get());
+        }
+        solvers::withWarmStart(implicitViscosity_.get(), set_.size(), [&](auto&... warm) {
+            parallel_->distribute(set_, acceleration_, densityRate_, warm...);
+        });
     }
     const std::size_t n = set_.size();
     viscousVelocity_.assign(n, Vec::Zero());
@@ -122,9 +127,6 @@ void WcsphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& da
                                "case serially, or without it";
     if (sph.integrator.type == "arkode") {
         solvers::failAtKey(sph, "integrator", "type", "integrator arkode" + notYet);
-    }
-    if (sph.viscosity.solution == "implicit") {
-        solvers::failAtKey(sph, "viscosity", "solution", "implicit viscosity" + notYet);
     }
 }
 
@@ -417,7 +419,12 @@ void WcsphSolver<Dim, Kernel>::advanceArkode(double dt, double newTime) {
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::removeEscapedParticles() {
     if (parallel_) {
-        if (parallel_->removeEscaped(outflow_, set_, time_, acceleration_, densityRate_)) {
+        bool removed = false;
+        solvers::withWarmStart(implicitViscosity_.get(), set_.size(), [&](auto&... warm) {
+            removed = parallel_->removeEscaped(outflow_, set_, time_, acceleration_, densityRate_,
+                                               warm...);
+        });
+        if (removed) {
             if (functions_) {
                 functions_->setRemovedMass(outflow_.totals().mass);
             }
@@ -576,9 +583,13 @@ void WcsphSolver<Dim, Kernel>::updateNeighbours() {
     }
     // The owned particles to their ranks, in cell order there, then the ghosts after them:
     // only the owned particles get lists.
-    parallel_->migrate(set_, acceleration_, densityRate_);
+    solvers::withWarmStart(implicitViscosity_.get(), set_.size(), [&](auto&... warm) {
+        parallel_->migrate(set_, acceleration_, densityRate_, warm...);
+    });
     reorderByCell();
-    parallel_->appendGhosts(set_, acceleration_, densityRate_);
+    solvers::withWarmStart(implicitViscosity_.get(), set_.size(), [&](auto&... warm) {
+        parallel_->appendGhosts(set_, acceleration_, densityRate_, warm...);
+    });
     search_.build(set_.position);
     search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
     const std::size_t n = set_.size();
@@ -764,7 +775,7 @@ WcsphSolver<Dim, Kernel>::extras(std::size_t count, const std::vector<Vec>& acce
         e.fieldValues["arkodeNextStep"] = arkodeNextStep;
     }
     if (implicitViscosity_ && viscousChange.size() == acceleration.size()) {
-        e.arrays.push_back(solvers::ImplicitViscosity<Dim>::toExtraArray(viscousChange));
+        e.arrays.push_back(solvers::ImplicitViscosity<Dim>::toExtraArray(viscousChange, count));
     }
     return e;
 }

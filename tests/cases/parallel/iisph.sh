@@ -50,6 +50,18 @@ mpi 3 "$work/split" log.second || fail "the restart on 3 ranks"
 grep -q "restarted from .*0.025/particles.pvtp" "$work/split/log.second" || fail "no restart from 0.025/particles.pvtp"
 same "$work/serial/0.05/particles.vtp" "$work/split/0.05/particles.pvtp" "IISPH 2 ranks to 0.025, then 3"
 
+# Implicit viscosity (Adami walls mirrored inside the operator: GMRES on SUNDIALS' MPI vector).
+viscousIterations() { grep -o 'viscousIterations = [0-9]*' "$1" | md5sum; }
+prepare "$work/implicit" damBreak2D 0.05 0.05
+sed -i "s/^  solution: explicit/  solution: implicit/" "$work/implicit/system/sphDict"
+cp -r "$work/implicit" "$work/implicit3"
+(cd "$work/implicit" && iisphSolver > log 2>&1) || fail "the serial IISPH dam break with implicit viscosity"
+mpi 3 "$work/implicit3" log || { tail -5 "$work/implicit3/log"; fail "IISPH implicit viscosity on 3 ranks"; }
+same "$work/implicit/0.05/particles.vtp" "$work/implicit3/0.05/particles.pvtp" "IISPH implicit viscosity, 3 ranks against serial"
+[ "$(viscousIterations "$work/implicit/log")" = "$(viscousIterations "$work/implicit3/log")" ] ||
+    fail "IISPH implicit viscosity: other viscous iteration counts than the serial run"
+ok "IISPH implicit viscosity: the serial run's viscous iterations in each of its $(grep -c '^Time = ' "$work/implicit/log") steps"
+
 prepare "$work/tankSerial" hydrostaticTank2D 0.2 0.1
 printf 'particleShifting:\n  model: sun\n' >> "$work/tankSerial/system/sphDict"
 cp -r "$work/tankSerial" "$work/tank2"

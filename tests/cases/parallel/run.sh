@@ -13,8 +13,9 @@
 # the function objects (surge front, column gauge,
 # summary, probes, wall pressure, and forces, which each rank sums over its own walls) write the
 # serial run's rows; a case with bad input fails once,
-# from rank 0, with exit status 1; what does not run in parallel yet (implicit viscosity) is
-# refused at its key;
+# from rank 0, with exit status 1; what does not run in parallel yet (integrator arkode) is
+# refused at its key; implicit viscosity (SUNDIALS' MPI vector) on 2 and 3 ranks and across a
+# restart from 2 to 3, with mirrored (GMRES) and dynamic (PCG) walls, gives the serial answer;
 # SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
 # the .pvd of a parallel run (Xvfb: the test takes the xvfb lock); reconstructCase merges the
 # pieces into the serial particles.vtp.
@@ -188,13 +189,48 @@ mpi 2 "$work/broken" log || status=$?
 [ "$(grep -c '^Error' "$work/broken/log")" = 1 ] || { cat "$work/broken/log"; fail "bad input on 2 ranks: not one message"; }
 grep -q "endTime" "$work/broken/log" || fail "bad input: the message does not name endTime"
 ok "bad input on 2 ranks: exit 1, one message: $(grep '^Error' "$work/broken/log" | head -c 120)"
-cp -r "$work/serial" "$work/implicit" && rm -rf "$work/implicit"/0.0*
-sed -i "s/^  solution: explicit/  solution: implicit/" "$work/implicit/system/sphDict"
+cp -r "$work/serial" "$work/arkode" && rm -rf "$work/arkode"/0.0*
+printf 'integrator:\n  type: arkode\n' >> "$work/arkode/system/sphDict" # damBreak2D has none
 status=0
-mpi 2 "$work/implicit" log || status=$?
-[ "$status" = 1 ] && grep -q "key 'viscosity.solution'.*not yet available in a parallel run" "$work/implicit/log" ||
-    { cat "$work/implicit/log"; fail "implicit viscosity was not refused in parallel"; }
-ok "implicit viscosity refused in parallel at its key"
+mpi 2 "$work/arkode" log || status=$?
+[ "$status" = 1 ] && grep -q "key 'integrator.type'.*not yet available in a parallel run" "$work/arkode/log" ||
+    { cat "$work/arkode/log"; fail "integrator arkode was not refused in parallel"; }
+ok "integrator arkode refused in parallel at its key"
+
+# --- implicit viscosity: SUNDIALS' MPI vector over the owned particles, the ghosts' iterate -----
+# refreshed in every product. The dam break (Adami walls mirrored inside the operator: GMRES)
+# from 2 ranks to 0.005 s, then 3, against the serial run; plane Poiseuille flow, periodic along
+# the plates, on 3 ranks (GMRES) and with dynamic walls on 2 (PCG). Each with the serial run's
+# viscous iteration count in every step. Poiseuille's tolerance is 1e-12, not its tutorial's
+# 1e-6: near the steady state the warm start's residual sits at the tolerance, and the other
+# order of the sums then decides between 0 and 1 iteration (5.5e-12 m/s apart at 1e-6).
+viscousIterations() { cat "$@" | grep -o 'viscousIterations = [0-9]*' | md5sum; }
+cp -r "$work/serial" "$work/implicit" && rm -rf "$work/implicit"/0.0* "$work/implicit"/*.pvd "$work/implicit/log"
+sed -i "s/^  solution: explicit/  solution: implicit/" "$work/implicit/system/sphDict"
+cp -r "$work/implicit" "$work/implicitSplit"
+(cd "$work/implicit" && wcsphSolver > log 2>&1) || fail "the serial dam break with implicit viscosity"
+sed -i "s/^  endTime: .*/  endTime: 0.005/" "$work/implicitSplit/system/sphDict"
+mpi 2 "$work/implicitSplit" log.first || { tail -5 "$work/implicitSplit/log.first"; fail "implicit viscosity on 2 ranks"; }
+restart "$work/implicitSplit"
+mpi 3 "$work/implicitSplit" log.second || { tail -5 "$work/implicitSplit/log.second"; fail "implicit viscosity on 3 ranks"; }
+same "$work/implicit/0.01/particles.vtp" "$work/implicitSplit/0.01/particles.pvtp" "implicit viscosity (GMRES): 2 ranks to 0.005, then 3"
+[ "$(viscousIterations "$work/implicit/log")" = "$(viscousIterations "$work/implicitSplit/log.first" "$work/implicitSplit/log.second")" ] ||
+    fail "implicit viscosity: other viscous iteration counts than the serial run"
+ok "implicit viscosity: the serial run's viscous iterations in each of its $(grep -c '^Time = ' "$work/implicit/log") steps"
+prepare "$work/poiseuille" viscousPoiseuille2D 0.005 0.005
+sed -i "s/^    tolerance: 1.0e-6 /    tolerance: 1.0e-12/" "$work/poiseuille/system/sphDict"
+grep -q "tolerance: 1.0e-12" "$work/poiseuille/system/sphDict" || fail "viscousPoiseuille2D: no tolerance to tighten"
+cp -r "$work/poiseuille" "$work/poiseuilleDynamic"
+sed -i "s/^  type: adami .*/  type: dynamic/" "$work/poiseuilleDynamic/system/sphDict"
+for walls in poiseuille poiseuilleDynamic; do
+    n=3 && [ "$walls" = poiseuilleDynamic ] && n=2
+    cp -r "$work/$walls" "$work/${walls}Np$n"
+    (cd "$work/$walls" && wcsphSolver > log 2>&1) || fail "the serial $walls"
+    mpi "$n" "$work/${walls}Np$n" log || { tail -5 "$work/${walls}Np$n/log"; fail "$walls on $n ranks"; }
+    same "$work/$walls/0.005/particles.vtp" "$work/${walls}Np$n/0.005/particles.pvtp" "implicit $walls, $n ranks against serial"
+    [ "$(viscousIterations "$work/$walls/log")" = "$(viscousIterations "$work/${walls}Np$n/log")" ] ||
+        fail "$walls: other viscous iteration counts than the serial run"
+done
 
 # --- SIGTERM to the ranks ---------------------------------------------------------------------
 cp -r "$work/serial" "$work/signal" && rm -rf "$work/signal"/0.0*
