@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// The SUNDIALS side of Gmres: SUNLinSol_SPGMR over OpenMP vectors that wrap the caller's arrays.
+// The SUNDIALS side of Gmres: SUNLinSol_SPGMR over vectors that wrap the caller's arrays
+// (SundialsSupport.hpp: OpenMP vectors, or over the ranks SUNDIALS' MPI vector).
 
 #include "Gmres.hpp"
 
@@ -17,39 +18,35 @@ namespace sluice::solvers {
 
 using sundials::check;
 
-Gmres::Gmres(int maxIterations)
-    : maxIterations_(maxIterations) {
+Gmres::Gmres(int maxIterations, const parallel::Communicator* ranks)
+    : maxIterations_(maxIterations)
+    , ranks_(ranks) {
     check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
 }
 
 Gmres::~Gmres() {
-    if (solver_) {
-        SUNLinSolFree(solver_);
-    }
-    for (N_Vector v : {x_, b_}) {
-        if (v) {
-            N_VDestroy(v);
-        }
-    }
+    destroy();
     SUNContext_Free(&context_);
 }
 
-void Gmres::resize(std::size_t n) {
-    if (n == size_ && solver_) {
-        return;
-    }
+void Gmres::destroy() {
     if (solver_) {
         SUNLinSolFree(solver_);
-        N_VDestroy(x_);
-        N_VDestroy(b_);
+        solver_ = nullptr;
     }
+    sundials::destroyVectors(vectors_);
+    sundials::destroyVectors(local_);
+}
+
+void Gmres::resize(std::size_t n) {
+    if (!sundials::remakeVectors(n != size_ || !solver_, ranks_)) {
+        return;
+    }
+    destroy();
     size_ = n;
-    const int threads = omp_get_max_threads();
-    x_ = N_VMake_OpenMP(static_cast<sunindextype>(n), nullptr, threads, context_);
-    b_ = N_VMake_OpenMP(static_cast<sunindextype>(n), nullptr, threads, context_);
-    for (N_Vector v : {x_, b_}) {
-        v->ops->nvdotprod = sundials::orderedDotProduct; // the work vectors are clones
-    }
+    x_ = sundials::makeVector(context_, n, nullptr, ranks_, local_);
+    b_ = sundials::makeVector(context_, n, nullptr, ranks_, local_);
+    vectors_ = {x_, b_};
     // A Krylov basis of at most 50 vectors, restarted to reach maxIterations.
     const int basis = std::min(maxIterations_, 50);
     solver_ = SUNLinSol_SPGMR(b_, SUN_PREC_RIGHT, basis, context_);
@@ -77,13 +74,13 @@ int Gmres::applyPreconditioner(void* self, N_Vector r, N_Vector z, double /*tol*
     return 0;
 }
 
-Gmres::Result Gmres::solve(std::vector<double>& x, std::vector<double>& b, const Apply& A,
-                           const Apply& preconditioner, double tolerance) {
-    resize(x.size());
+Gmres::Result Gmres::solve(std::vector<double>& x, std::vector<double>& b, std::size_t rows,
+                           const Apply& A, const Apply& preconditioner, double tolerance) {
+    resize(rows);
     A_ = &A;
     preconditioner_ = &preconditioner;
-    N_VSetArrayPointer_OpenMP(x.data(), x_);
-    N_VSetArrayPointer_OpenMP(b.data(), b_);
+    N_VSetArrayPointer(x.data(), x_);
+    N_VSetArrayPointer(b.data(), b_);
     check(SUNLinSolSetZeroGuess(solver_, SUNFALSE), "SetZeroGuess");
     const int status = SUNLinSolSolve(solver_, nullptr, x_, b_, tolerance);
     check(status, "SUNLinSolSolve (SPGMR)");

@@ -55,16 +55,14 @@ void ImplicitViscosity<Dim>::destroyVectors() {
         }
     }
     pcg_ = gmres_ = nullptr;
-    for (N_Vector v : {x_, b_, scale_}) {
-        if (v) {
-            N_VDestroy(v);
-        }
-    }
+    sundials::destroyVectors(vectors_);
+    sundials::destroyVectors(local_);
     x_ = b_ = scale_ = nullptr;
-    for (N_Vector v : local_) { // an MPI vector does not own its local part
-        N_VDestroy(v);
-    }
-    local_.clear();
+}
+
+template <int Dim>
+const parallel::Communicator* ImplicitViscosity<Dim>::ranks() const {
+    return ranks_ ? &ranks_->communicator() : nullptr;
 }
 
 template <int Dim>
@@ -96,33 +94,16 @@ void ImplicitViscosity<Dim>::ensureSize(std::size_t n, std::size_t rows) {
     rhs_.resize(n);
     inverseMass_.resize(n);
     inverseBlock_.resize(n);
-    // Making an MPI vector is collective (it sums the ranks' lengths): in a parallel run every
-    // rank makes its vectors again when one rank's rows changed.
-    const bool changed = rows != size_ || !pcg_;
-    if (ranks_ ? !ranks_->communicator().any(changed) : !changed) {
+    if (!sundials::remakeVectors(rows != size_ || !pcg_, ranks())) {
         return;
     }
     destroyVectors();
     size_ = rows;
-    const auto length = static_cast<sunindextype>(Dim * rows);
-    const int threads = omp_get_max_threads();
-    // A vector over the rows of data, the OpenMP vector itself or, over the ranks, the MPI
-    // vector with it as its local part. Its dot product is summed in a fixed order (over the
-    // ranks in rank order); clones (the Krylov solvers' work vectors) inherit it.
-    const auto make = [&](double* data) {
-        N_Vector v = N_VMake_OpenMP(length, data, threads, context_);
-        if (ranks_) {
-            local_.push_back(v);
-            v = N_VMake_MPIPlusX(ranks_->communicator().handle(), v, context_);
-            v->ops->nvdotprod = sundials::rankOrderedDotProduct;
-        } else {
-            v->ops->nvdotprod = orderedDotProduct;
-        }
-        return v;
-    };
-    x_ = make(nullptr);
-    b_ = make(data(rhs_));
-    scale_ = make(data(inverseMass_));
+    const std::size_t length = Dim * rows;
+    for (auto* v : {&x_, &b_, &scale_}) {
+        *v = sundials::makeVector(context_, length, nullptr, ranks(), local_);
+        vectors_.push_back(*v);
+    }
     pcg_ = SUNLinSol_PCG(b_, SUN_PREC_BOTH, settings_.maxIterations, context_);
     // GMRES keeps a Krylov basis of at most 50 vectors and restarts to reach maxIterations.
     const int basis = std::min(settings_.maxIterations, 50);
@@ -178,7 +159,7 @@ ImplicitViscosity<Dim>::runKrylov(particles::ParticleSet<Dim>& set, WallVelocity
                                                        : 0.0;
     });
     if (ranks_) {
-        norm2 = ranks_->communicator().sum(norm2);
+        norm2 = ranks()->sum(norm2);
     }
     Result r;
     const double norm = std::sqrt(norm2);

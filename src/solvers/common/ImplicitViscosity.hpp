@@ -65,6 +65,10 @@ struct _generic_N_Vector;
 struct _generic_SUNLinearSolver;
 struct _SUNContext;
 
+namespace sluice::parallel {
+class Communicator;
+}
+
 namespace sluice::solvers {
 
 template <int Dim>
@@ -224,6 +228,8 @@ private:
                                    double tol, int type);
     /// The rows of a set of n particles: all of them, or a parallel run's owned ones.
     std::size_t rowCount(std::size_t n) const;
+    /// The ranks the vectors span, or null in a serial run.
+    const parallel::Communicator* ranks() const;
     void ensureSize(std::size_t n, std::size_t rows);
     void destroyVectors();
     /// The iterate v over the rows with the ghosts' entries after them: v itself in a serial
@@ -236,11 +242,12 @@ private:
     _SUNContext* context_ = nullptr;
     _generic_SUNLinearSolver* pcg_ = nullptr;
     _generic_SUNLinearSolver* gmres_ = nullptr;
-    _generic_N_Vector* x_ = nullptr;        ///< wraps set.velocity
-    _generic_N_Vector* b_ = nullptr;        ///< wraps rhs_
-    _generic_N_Vector* scale_ = nullptr;    ///< wraps inverseMass_
-    std::vector<_generic_N_Vector*> local_; ///< a parallel run's: the MPI vectors' local parts
-    std::size_t size_ = 0;                  ///< the rows
+    _generic_N_Vector* x_ = nullptr;          ///< wraps set.velocity
+    _generic_N_Vector* b_ = nullptr;          ///< wraps rhs_
+    _generic_N_Vector* scale_ = nullptr;      ///< wraps inverseMass_
+    std::vector<_generic_N_Vector*> vectors_; ///< x_, b_, scale_
+    std::vector<_generic_N_Vector*> local_;   ///< a parallel run's: the MPI vectors' local parts
+    std::size_t size_ = 0;                    ///< the rows
     const ParallelParticles<Dim>* ranks_ = nullptr;
     std::vector<Vec> iterate_; ///< a parallel run's iterate with its ghosts (withGhosts)
 

@@ -51,7 +51,6 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     const auto& sph = data.sph;
     refuseCombinations(sph);
     if (data.parallel) {
-        refuseInParallel(data);
         parallel_ = std::make_unique<solvers::ParallelParticles<Dim>>(
             solvers::DecomposeSettings::read(data.caseDir), search_.radius(), domain_);
     }
@@ -110,18 +109,6 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
         computeNonPressureAcceleration();
         wroteState_ = true;
         executeFunctions(true); // the start time's row
-    }
-}
-
-template <int Dim, class Kernel>
-void IisphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& data) {
-    // What the parallel run does not do yet (issue 16): each named at its key.
-    const auto& sph = data.sph;
-    const std::string notYet = " is not yet available in a parallel run (-parallel); run the "
-                               "case serially, or without it";
-    if (!sph.pressureSolver.freeSurface) {
-        solvers::failAtKey(sph, "pressureSolver", "freeSurface",
-                           "the projection of a box without a free surface" + notYet);
     }
 }
 
@@ -219,7 +206,7 @@ void IisphSolver<Dim, Kernel>::setUpPressureSolve(const io::SphDict& sph, std::o
                                    "); remove the key for a case with a free surface or walls");
         }
         projection_.emplace(sph.pressureSolver.relativeTolerance, sph.pressureSolver.maxIterations,
-                            h_);
+                            h_, parallel_ ? &parallel_->communicator() : nullptr);
         // The shift's C Ma when the velocity CFL sets the step (Ma = courantNumber / 2).
         const double shift =
             std::visit([](const auto& s) { return s.coefficient(); }, shifting_) * courant_ / 2.0;
@@ -475,7 +462,8 @@ template <int Dim, class Kernel>
 void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
     const solvers::StageTimer timer(stageTimes_.pressure);
     if (projection_) {
-        lastSolve_ = projection_->solve(set_, search_, pairKernels_, dt, sigma_, rho0_, fields_);
+        lastSolve_ = projection_->solve(set_, search_, pairKernels_, dt, sigma_, rho0_, fields_,
+                                        rankExchange());
         iterationsTotal_ += lastSolve_.iterations;
         return;
     }

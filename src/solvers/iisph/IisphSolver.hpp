@@ -95,7 +95,6 @@ public:
 private:
     // Set-up.
     static void refuseCombinations(const io::SphDict& sph);
-    static void refuseInParallel(const solvers::CaseData<Dim>& data);
     void countParticles(); ///< particleCount_ and fluidCount_, over every rank
     /// This rank's particles: all of them, or the owned ones of a parallel run.
     std::size_t ownedCount() const { return parallel_ ? parallel_->owned() : set_.size(); }

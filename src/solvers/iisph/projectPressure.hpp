@@ -25,6 +25,10 @@
 // summation density in the source (rho^s = rho_i) on this compact Laplacian the disorder of the
 // particles became pressure noise: the kinetic energy was 38 % short at t = 2 L/U.
 //
+// In a parallel run the rows are the owned particles': the means and the norms are summed over
+// the ranks, GMRES runs on SUNDIALS' MPI vector, and each product with L first gives the ghosts
+// their owners' entries of the iterate (RankExchange; updateVelocity refreshes the solution's).
+//
 // What it needs: the projection alone does not keep the particles in order (nothing in it pushes
 // apart two particles that draw close), particle shifting does. In the Taylor-Green vortex at
 // L/dx 100 (h/dx 1.5) the shift at its cap C Ma = 0.1 in every step, with steps of h / (15
@@ -45,6 +49,7 @@
 #include "solvers/iisph/PairKernels.hpp"
 #include "solvers/iisph/pressureSolve.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -53,9 +58,11 @@ namespace sluice::iisph {
 template <int Dim>
 class PressureProjection {
 public:
-    PressureProjection(double relativeTolerance, int maxIterations, double h)
+    /// ranks: the ranks of a parallel run, or null.
+    PressureProjection(double relativeTolerance, int maxIterations, double h,
+                       const parallel::Communicator* ranks = nullptr)
         : relativeTolerance_(relativeTolerance)
-        , gmres_(maxIterations)
+        , gmres_(maxIterations, ranks)
         , eta2_(0.01 * h * h) {}
 
     /// The pressures of the step into set.pressure (the last step's on entry); f.advectedDensity
@@ -63,8 +70,10 @@ public:
     PressureSolveResult solve(particles::ParticleSet<Dim>& set,
                               const particles::NeighbourSearch<Dim>& search,
                               const PairKernels<Dim>& k, double dt, double sigma, double rho0,
-                              const IisphFields<Dim>& f) {
-        const auto n = static_cast<std::ptrdiff_t>(set.size());
+                              const IisphFields<Dim>& f, const RankExchange<Dim>& ranks = {}) {
+        const std::size_t rows = std::min(ranks.owned, set.size());
+        const auto n = static_cast<std::ptrdiff_t>(rows);
+        const double count = ranks.total(static_cast<double>(rows)); // over the ranks
         const double scale = dt * dt * rho0 / sigma;
         // The weights of L, w_ib = scale m_b 8 / (rho_i + rho_b)^2 r . grad W / (r^2 + eta^2),
         // once for the step, in the order of the pair kernels; and L's diagonal.
@@ -86,19 +95,20 @@ public:
             }
             diagonal_[i] = sum;
         }
-        const double meanSource =
-            core::orderedSum(n, [&](std::ptrdiff_t i) { return rho0 - f.advectedDensity[i]; }) /
-            static_cast<double>(n);
+        const double meanSource = ranks.total(core::orderedSum(n, [&](std::ptrdiff_t i) {
+            return rho0 - f.advectedDensity[i];
+        })) / count;
         source_.resize(set.size());
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             source_[i] = rho0 - f.advectedDensity[i] - meanSource;
         }
-        const double sourceNorm = std::sqrt(
-            core::orderedSum(n, [&](std::ptrdiff_t i) { return source_[i] * source_[i]; }));
+        const double sourceNorm = std::sqrt(ranks.total(
+            core::orderedSum(n, [&](std::ptrdiff_t i) { return source_[i] * source_[i]; })));
         PressureSolveResult result;
         if (sourceNorm > 0.0) {
-            const solvers::Gmres::Apply L = [&](const double* p, double* z) {
+            const solvers::Gmres::Apply L = [&](const double* iterate, double* z) {
+                const double* p = withGhosts(iterate, rows, set.size(), ranks);
 #pragma omp parallel for schedule(static)
                 for (std::ptrdiff_t i = 0; i < n; ++i) {
                     const auto list = search.neighbours(i);
@@ -116,15 +126,15 @@ public:
                     z[i] = diagonal_[i] < 0.0 ? r[i] / diagonal_[i] : r[i];
                 }
             };
-            const auto g =
-                gmres_.solve(set.pressure, source_, L, diagonal, relativeTolerance_ * sourceNorm);
+            const auto g = gmres_.solve(set.pressure, source_, rows, L, diagonal,
+                                        relativeTolerance_ * sourceNorm);
             result.iterations = g.iterations;
-            result.densityError = g.residual / (rho0 * std::sqrt(static_cast<double>(n)));
+            result.densityError = g.residual / (rho0 * std::sqrt(count));
             result.converged = g.converged;
         }
         const double meanPressure =
-            core::orderedSum(n, [&](std::ptrdiff_t i) { return set.pressure[i]; }) /
-            static_cast<double>(n);
+            ranks.total(core::orderedSum(n, [&](std::ptrdiff_t i) { return set.pressure[i]; })) /
+            count;
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t i = 0; i < n; ++i) {
             set.pressure[i] -= meanPressure;
@@ -133,10 +143,23 @@ public:
     }
 
 private:
+    /// The iterate over the rows with the ghosts' entries after them: itself in a serial run,
+    /// otherwise a copy with the ghosts refreshed.
+    const double* withGhosts(const double* iterate, std::size_t rows, std::size_t n,
+                             const RankExchange<Dim>& ranks) {
+        if (!ranks.refreshScalars) {
+            return iterate;
+        }
+        iterate_.resize(n);
+        std::copy(iterate, iterate + rows, iterate_.begin());
+        ranks.refresh(iterate_);
+        return iterate_.data();
+    }
+
     double relativeTolerance_;
     solvers::Gmres gmres_;
     double eta2_;
-    std::vector<double> weights_, diagonal_, source_;
+    std::vector<double> weights_, diagonal_, source_, iterate_;
 };
 
 } // namespace sluice::iisph

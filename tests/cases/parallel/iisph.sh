@@ -62,6 +62,25 @@ same "$work/implicit/0.05/particles.vtp" "$work/implicit3/0.05/particles.pvtp" "
     fail "IISPH implicit viscosity: other viscous iteration counts than the serial run"
 ok "IISPH implicit viscosity: the serial run's viscous iterations in each of its $(grep -c '^Time = ' "$work/implicit/log") steps"
 
+# The projection of a periodic box without a free surface (GMRES on SUNDIALS' MPI vector): the
+# Taylor-Green vortex with particle shifting to 0.05 s (25 steps). At its tutorial's
+# relativeTolerance 1e-4 GMRES stops far from the solution, and where it stops depends on the
+# round-off of the source: two serial runs at 1e-4 and 1e-5 differ by 0.45 m/s at 0.2 s, and 2
+# ranks against serial by 3.3e-13 m/s after 4 steps. At 1e-10 the solve converges and the ranks
+# give the serial answer to round-off.
+prepare "$work/tgSerial" taylorGreen2D 0.05 0.05
+(cd "$work/tgSerial" && /usr/bin/python3 "$src/tutorials/wcsph/taylorGreen2D/setTaylorGreen.py" >/dev/null) || fail "setTaylorGreen.py"
+sed -i "s/^  relativeTolerance: 1.0e-4/  relativeTolerance: 1.0e-10/" "$work/tgSerial/system/sphDict"
+grep -q "relativeTolerance: 1.0e-10" "$work/tgSerial/system/sphDict" || fail "taylorGreen2D: no relativeTolerance to tighten"
+for n in 2 3; do cp -r "$work/tgSerial" "$work/tg$n"; done
+(cd "$work/tgSerial" && iisphSolver > log 2>&1) || fail "the serial IISPH Taylor-Green box"
+for n in 2 3; do
+    mpi "$n" "$work/tg$n" log || { tail -5 "$work/tg$n/log"; fail "the IISPH Taylor-Green box on $n ranks"; }
+    same "$work/tgSerial/0.05/particles.vtp" "$work/tg$n/0.05/particles.pvtp" "IISPH projection (Taylor-Green, shifting), $n ranks against serial"
+    [ "$(grep -o 'pressureIterations = [0-9]*' "$work/tg$n/log" | md5sum)" = "$(grep -o 'pressureIterations = [0-9]*' "$work/tgSerial/log" | md5sum)" ] ||
+        fail "the projection on $n ranks: other iteration counts than the serial run"
+done
+
 prepare "$work/tankSerial" hydrostaticTank2D 0.2 0.1
 printf 'particleShifting:\n  model: sun\n' >> "$work/tankSerial/system/sphDict"
 cp -r "$work/tankSerial" "$work/tank2"
