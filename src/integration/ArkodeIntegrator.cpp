@@ -5,7 +5,9 @@
 #include <sundials/sundials_context.h>
 
 #include <algorithm>
+#include <exception>
 #include <stdexcept>
+#include <utility>
 
 namespace sluice::integration {
 
@@ -24,9 +26,11 @@ void check(int status, const char* what) {
 } // namespace
 
 template <int Dim>
-ArkodeIntegrator<Dim>::ArkodeIntegrator(const Settings& settings, std::size_t particles, Rhs rhs)
+ArkodeIntegrator<Dim>::ArkodeIntegrator(const Settings& settings, std::size_t particles, Rhs rhs,
+                                        const RankReductions* ranks)
     : settings_(settings)
-    , rhs_(std::move(rhs)) {
+    , rhs_(std::move(rhs))
+    , ranks_(ranks) {
     const auto& names = arkodeMethodNames();
     if (std::find(names.begin(), names.end(), settings.method) == names.end()) {
         std::string list;
@@ -43,40 +47,57 @@ ArkodeIntegrator<Dim>::ArkodeIntegrator(const Settings& settings, std::size_t pa
     }
     order_ = table->q;
     const bool embedded = table->d != nullptr;
+    ARKodeButcherTable_Free(table);
     if (settings.adaptive && !embedded) {
-        ARKodeButcherTable_Free(table);
         throw std::invalid_argument(settings.method +
                                     " has no embedded method, so adaptive: true cannot estimate "
                                     "its error; choose a table with three numbers in its name");
     }
     check(SUNContext_Create(nullptr, &context_), "SUNContext_Create");
-    y_ = newParticleStateVector<Dim>(particles, context_);
+    create(particles);
+}
+
+template <int Dim>
+void ArkodeIntegrator<Dim>::create(std::size_t n) {
+    destroy();
+    y_ = newParticleStateVector<Dim>(n, context_, ranks_);
+    size_ = n;
     scratch_ = N_VClone(y_);
     weights_ = N_VClone(y_);
     arkode_ = ERKStepCreate(&ArkodeIntegrator::rhsCallback, 0.0, y_, context_);
     if (!arkode_) {
-        ARKodeButcherTable_Free(table);
         throw std::runtime_error("ARKODE: ERKStepCreate failed");
     }
-    check(ERKStepSetTable(arkode_, table), "ERKStepSetTable");
+    ARKodeButcherTable table = ARKodeButcherTable_LoadERKByName(settings_.method.c_str());
+    const int status = ERKStepSetTable(arkode_, table);
     ARKodeButcherTable_Free(table);
+    check(status, "ERKStepSetTable");
     check(ERKStepSetUserData(arkode_, this), "ERKStepSetUserData");
     check(ERKStepSetMaxNumSteps(arkode_, 100000), "ERKStepSetMaxNumSteps");
     check(ERKStepSetCFLFraction(arkode_, cflFraction), "ERKStepSetCFLFraction");
-    if (settings.adaptive) {
-        check(ERKStepSStolerances(arkode_, settings.relativeTolerance, settings.absoluteTolerance),
-              "ERKStepSStolerances");
+    if (settings_.adaptive) {
+        check(
+            ERKStepSStolerances(arkode_, settings_.relativeTolerance, settings_.absoluteTolerance),
+            "ERKStepSStolerances");
+    }
+}
+
+template <int Dim>
+void ArkodeIntegrator<Dim>::destroy() {
+    if (arkode_) {
+        ERKStepFree(&arkode_);
+    }
+    for (N_Vector* v : {&y_, &scratch_, &weights_}) {
+        if (*v) {
+            N_VDestroy(*v);
+            *v = nullptr;
+        }
     }
 }
 
 template <int Dim>
 ArkodeIntegrator<Dim>::~ArkodeIntegrator() {
-    ERKStepFree(&arkode_);
-    for (N_Vector v : {y_, scratch_, weights_}) {
-        if (v) {
-            N_VDestroy(v);
-        }
-    }
+    destroy();
     SUNContext_Free(&context_);
 }
 
@@ -86,7 +107,8 @@ int ArkodeIntegrator<Dim>::rhsCallback(double t, N_Vector y, N_Vector dydt, void
     try {
         me.rhs_(t, particleState<Dim>(y), particleState<Dim>(dydt));
     } catch (...) {
-        return -1; // unrecoverable: ARKODE returns ARK_RHSFUNC_FAIL
+        me.failure_ = std::current_exception(); // advance() throws it
+        return -1;                              // unrecoverable: ARK_RHSFUNC_FAIL
     }
     return 0;
 }
@@ -103,6 +125,9 @@ template <int Dim>
 typename ArkodeIntegrator<Dim>::Stats
 ArkodeIntegrator<Dim>::advance(particles::ParticleSet<Dim>& set, double t, double tEnd,
                                double firstStep, double stableStep) {
+    if (set.size() != size_) {
+        create(set.size()); // ARKODE's vectors for the particles there are now
+    }
     auto& y = particleState<Dim>(y_);
     y.swapWith(set); // the particles' arrays are the state now
     stableStep_ = stableStep;
@@ -128,6 +153,11 @@ ArkodeIntegrator<Dim>::advance(particles::ParticleSet<Dim>& set, double t, doubl
         check(ERKStepGetCurrentStep(arkode_, &s.nextStep), "ERKStepGetCurrentStep");
     } catch (...) {
         y.swapWith(set);
+        if (failure_) {
+            // The right-hand side's own error, not ARKODE's report of it.
+            std::exception_ptr failure = std::exchange(failure_, nullptr);
+            std::rethrow_exception(failure);
+        }
         throw;
     }
     y.swapWith(set); // the solution back into the particles

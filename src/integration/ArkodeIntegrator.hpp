@@ -12,7 +12,12 @@
 // (ERKStepSetStabilityFn). Between steps the particles are put in cell order, so ARKODE is
 // re-initialised at every step (ERKStepReInit): the only history it keeps is the step it
 // proposes next, which the solver writes with each time directory, so a restart continues bit
-// for bit.
+// for bit. When the number of particles changed since the last step (particles removed, or a
+// parallel run's migration and ghosts) ARKODE's memory is made anew for them first.
+//
+// Over the ranks of a parallel run (RankReductions) each rank integrates its owned particles
+// and its ghosts, whose rates the solver refreshes from their owners each stage; ARKODE's norms
+// count the owned particles, summed over the ranks, so every rank takes the same steps.
 //
 // Which tables suit SPH: the sound waves of WCSPH are undamped oscillations, eigenvalues on the
 // imaginary axis, and only tables whose stability region covers part of it keep them bounded:
@@ -37,6 +42,7 @@
 #include "integration/ArkodeMethods.hpp"
 #include "integration/ParticleStateVector.hpp"
 
+#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
@@ -63,8 +69,10 @@ public:
     using Rhs = std::function<void(double, ParticleState<Dim>&, ParticleState<Dim>&)>;
 
     /// Throws std::invalid_argument naming the valid tables for an unknown method, or when
-    /// adaptive asks for a table without an embedding.
-    ArkodeIntegrator(const Settings& settings, std::size_t particles, Rhs rhs);
+    /// adaptive asks for a table without an embedding. ranks: a parallel run's reductions
+    /// (which must outlive the integrator), or null.
+    ArkodeIntegrator(const Settings& settings, std::size_t particles, Rhs rhs,
+                     const RankReductions* ranks = nullptr);
     ~ArkodeIntegrator();
     ArkodeIntegrator(const ArkodeIntegrator&) = delete;
     ArkodeIntegrator& operator=(const ArkodeIntegrator&) = delete;
@@ -82,11 +90,17 @@ public:
 private:
     static int rhsCallback(double t, _generic_N_Vector* y, _generic_N_Vector* dydt, void* self);
     static int stabilityCallback(_generic_N_Vector* y, double t, double* step, void* self);
+    /// ARKODE's memory and vectors for n particles (anew: the only history is the next step).
+    void create(std::size_t n);
+    void destroy();
 
     Settings settings_;
     Rhs rhs_;
+    const RankReductions* ranks_;
     int order_ = 0;
     double stableStep_ = 0.0;
+    std::size_t size_ = 0;       ///< the particles ARKODE's vectors hold
+    std::exception_ptr failure_; ///< what the right-hand side threw in this advance()
     _SUNContext* context_ = nullptr;
     _generic_N_Vector* y_ = nullptr;
     _generic_N_Vector* scratch_ = nullptr; ///< for the error estimate

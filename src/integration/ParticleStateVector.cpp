@@ -50,32 +50,45 @@ void forEach(N_Vector z, N_Vector x, N_Vector y, F&& f) {
     }
 }
 
-/// The sum of g(x[i], y[i]) over every double, in a fixed order (core/Parallel.hpp: ARKODE's
-/// error norms decide the steps, which a restart must take again).
+/// How many of a state's particles its reductions count: all, or a parallel run's owned ones.
+template <int Dim>
+std::ptrdiff_t counted(const ParticleState<Dim>& s) {
+    const std::size_t n = s.density.size();
+    return static_cast<std::ptrdiff_t>(s.ranks ? std::min(s.ranks->owned(), n) : n);
+}
+
+/// The sum of g(x[i], y[i]) over every counted double, in a fixed order (core/Parallel.hpp:
+/// ARKODE's error norms decide the steps, which a restart must take again), then over the ranks.
 template <int Dim, class G>
 double sum(N_Vector x, N_Vector y, G&& g) {
+    const auto& s = state<Dim>(x);
     Blocks<Dim> bx(state<Dim>(x)), by(state<Dim>(y));
+    const std::ptrdiff_t n = counted(s);
+    const std::ptrdiff_t size[3] = {Dim * n, Dim * n, n};
     double total = 0.0;
     for (int b = 0; b < 3; ++b) {
         const double* xd = bx.data[b];
         const double* yd = by.data[b];
-        total += core::orderedSum(bx.size[b], [&](std::ptrdiff_t i) { return g(xd[i], yd[i]); });
+        total += core::orderedSum(size[b], [&](std::ptrdiff_t i) { return g(xd[i], yd[i]); });
     }
-    return total;
+    return s.ranks ? s.ranks->sum(total) : total;
 }
 
 template <int Dim, class G>
 double maximum(N_Vector x, G&& g) {
+    const auto& s = state<Dim>(x);
     Blocks<Dim> bx(state<Dim>(x));
+    const std::ptrdiff_t n = counted(s);
+    const std::ptrdiff_t size[3] = {Dim * n, Dim * n, n};
     double m = -std::numeric_limits<double>::infinity();
     for (int b = 0; b < 3; ++b) {
         const double* xd = bx.data[b];
 #pragma omp parallel for schedule(static) reduction(max : m)
-        for (std::ptrdiff_t i = 0; i < bx.size[b]; ++i) {
+        for (std::ptrdiff_t i = 0; i < size[b]; ++i) {
             m = std::max(m, g(xd[i]));
         }
     }
-    return m;
+    return s.ranks ? s.ranks->max(m) : m;
 }
 
 template <int Dim>
@@ -83,6 +96,14 @@ sunindextype length(N_Vector v) {
     const auto& s = state<Dim>(v);
     return static_cast<sunindextype>(Dim * (s.position.size() + s.velocity.size()) +
                                      s.density.size());
+}
+
+/// The number of doubles the reductions count, over every rank.
+template <int Dim>
+double countedLength(N_Vector v) {
+    const auto& s = state<Dim>(v);
+    const auto n = static_cast<double>((2 * Dim + 1) * counted(s));
+    return s.ranks ? s.ranks->sum(n) : n;
 }
 
 template <int Dim>
@@ -109,6 +130,7 @@ N_Vector clone(N_Vector w) {
     c->position.resize(s.position.size());
     c->velocity.resize(s.velocity.size());
     c->density.resize(s.density.size());
+    c->ranks = s.ranks;
     v->content = c;
     return v;
 }
@@ -175,14 +197,14 @@ void setOps(N_Vector v) {
     };
     o->nvwrmsnorm = [](N_Vector x, N_Vector w) {
         const double s = sum<Dim>(x, w, [](double xi, double wi) { return xi * wi * xi * wi; });
-        return std::sqrt(s / static_cast<double>(length<Dim>(x)));
+        return std::sqrt(s / countedLength<Dim>(x));
     };
 }
 
 } // namespace
 
 template <int Dim>
-N_Vector newParticleStateVector(std::size_t n, SUNContext context) {
+N_Vector newParticleStateVector(std::size_t n, SUNContext context, const RankReductions* ranks) {
     N_Vector v = N_VNewEmpty(context);
     if (!v) {
         throw std::runtime_error("SUNDIALS: N_VNewEmpty failed");
@@ -192,6 +214,7 @@ N_Vector newParticleStateVector(std::size_t n, SUNContext context) {
     c->position.assign(n, ParticleState<Dim>::Vec::Zero());
     c->velocity.assign(n, ParticleState<Dim>::Vec::Zero());
     c->density.assign(n, 0.0);
+    c->ranks = ranks;
     v->content = c;
     return v;
 }
@@ -201,8 +224,8 @@ ParticleState<Dim>& particleState(N_Vector v) {
     return state<Dim>(v);
 }
 
-template N_Vector newParticleStateVector<2>(std::size_t, SUNContext);
-template N_Vector newParticleStateVector<3>(std::size_t, SUNContext);
+template N_Vector newParticleStateVector<2>(std::size_t, SUNContext, const RankReductions*);
+template N_Vector newParticleStateVector<3>(std::size_t, SUNContext, const RankReductions*);
 template ParticleState<2>& particleState<2>(N_Vector);
 template ParticleState<3>& particleState<3>(N_Vector);
 

@@ -61,9 +61,13 @@ WcsphSolver<Dim, Kernel>::WcsphSolver(solvers::CaseData<Dim> data, std::ostream&
     refuseCombinations(sph);
     latticeStability_ = latticeStability(); // of the whole case, before it is distributed
     if (data.parallel) {
-        refuseInParallel(data);
+        // ARKODE lists no skin (each stage searches again): its ghosts still reach the default
+        // skin beyond the support, which the stages of a step may use up to its half.
+        const double halo = sph.integrator.type == "arkode"
+                                ? W_.supportRadius() * (1.0 + defaultSkin)
+                                : search_.radius();
         parallel_ = std::make_unique<solvers::ParallelParticles<Dim>>(
-            solvers::DecomposeSettings::read(data.caseDir), search_.radius(), domain_);
+            solvers::DecomposeSettings::read(data.caseDir), halo, domain_);
     }
     shifting_ = models::createShifting(sph.section("particleShifting"));
     if (sph.integrator.type == "arkode") {
@@ -120,17 +124,6 @@ void WcsphSolver<Dim, Kernel>::refuseCombinations(const io::SphDict& sph) {
 }
 
 template <int Dim, class Kernel>
-void WcsphSolver<Dim, Kernel>::refuseInParallel(const solvers::CaseData<Dim>& data) {
-    // What the parallel run does not do yet (issue 16): each named at its key.
-    const auto& sph = data.sph;
-    const std::string notYet = " is not yet available in a parallel run (-parallel); run the "
-                               "case serially, or without it";
-    if (sph.integrator.type == "arkode") {
-        solvers::failAtKey(sph, "integrator", "type", "integrator arkode" + notYet);
-    }
-}
-
-template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::countParticles() {
     std::tie(particleCount_, fluidCount_) =
         solvers::runParticleCounts(parallel_.get(), set_, ownedCount());
@@ -171,9 +164,16 @@ void WcsphSolver<Dim, Kernel>::createArkode(const solvers::CaseData<Dim>& data) 
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::createArkodeIntegrator() {
+    if (parallel_) {
+        const solvers::ParallelParticles<Dim>* p = parallel_.get();
+        arkodeRanks_.owned = [p] { return p->owned(); };
+        arkodeRanks_.sum = [p](double x) { return p->communicator().sum(x); };
+        arkodeRanks_.max = [p](double x) { return p->communicator().max(x); };
+    }
     arkode_ = std::make_unique<integration::ArkodeIntegrator<Dim>>(
         arkodeSettings_, set_.size(),
-        [this](double t, auto& y, auto& rates) { stageRates(t, y, rates); });
+        [this](double t, auto& y, auto& rates) { stageRates(t, y, rates); },
+        parallel_ ? &arkodeRanks_ : nullptr);
 }
 
 template <int Dim, class Kernel>
@@ -402,7 +402,13 @@ void WcsphSolver<Dim, Kernel>::executeFunctions(bool force) {
 
 template <int Dim, class Kernel>
 void WcsphSolver<Dim, Kernel>::advanceArkode(double dt, double newTime) {
-    putInCellOrder();
+    if (parallel_) {
+        const solvers::StageTimer timer(stageTimes_.neighbours);
+        redistribute(); // the stages' ghosts reach the skin beyond the support from here
+        stepStart_ = set_.position;
+    } else {
+        putInCellOrder();
+    }
     arkodeStats_ = arkode_->advance(set_, time_, newTime, dt, physicalStableStep());
     arkodeNextStep_ = arkodeStats_.nextStep;
     if (motions_) {
@@ -491,7 +497,13 @@ void WcsphSolver<Dim, Kernel>::stageRates(double t, integration::ParticleState<D
     }
     {
         const solvers::StageTimer timer(stageTimes_.neighbours);
-        search_.findNeighbours(set_.position, set_.kind);
+        if (parallel_) {
+            checkStageReach();
+            search_.build(set_.position);
+            search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
+        } else {
+            search_.findNeighbours(set_.position, set_.kind);
+        }
     }
     computeFluidPressure();
     updateWalls(t, 0.0);
@@ -507,6 +519,25 @@ void WcsphSolver<Dim, Kernel>::stageRates(double t, integration::ParticleState<D
         rates.density[i] = densityRate_[i];
     }
     y.swapWith(set_);
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::checkStageReach() const {
+    // The ghosts reach defaultSkin x the support beyond it from the step's start (the
+    // ParallelParticles of the constructor): a stage's pairs within the support are among them
+    // while no particle has moved more than half of that since.
+    const double half = 0.5 * defaultSkin * W_.supportRadius();
+    double moved2 = 0.0;
+    for (std::size_t i = 0; i < parallel_->owned(); ++i) {
+        moved2 = std::max(moved2, (set_.position[i] - stepStart_[i]).squaredNorm());
+    }
+    moved2 = parallel_->communicator().max(moved2);
+    if (moved2 > half * half) {
+        throw std::runtime_error(
+            "a stage of the ARKODE step moved a particle " + core::formatNumber(std::sqrt(moved2)) +
+            " m, more than the ghosts reach in a parallel run (" + core::formatNumber(half) +
+            " m); take smaller steps (time.courantNumber, time.maxDeltaT)");
+    }
 }
 
 template <int Dim, class Kernel>
@@ -581,6 +612,11 @@ void WcsphSolver<Dim, Kernel>::updateNeighbours() {
         search_.listNeighbours(set_.position, set_.kind);
         return;
     }
+    redistribute();
+}
+
+template <int Dim, class Kernel>
+void WcsphSolver<Dim, Kernel>::redistribute() {
     // The owned particles to their ranks, in cell order there, then the ghosts after them:
     // only the owned particles get lists.
     solvers::withWarmStart(implicitViscosity_.get(), set_.size(), [&](auto&... warm) {

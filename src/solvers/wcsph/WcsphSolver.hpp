@@ -14,9 +14,10 @@
 // ends with the implicit solve of Eq. 3-22 (solvers/common/ImplicitViscosity.hpp).
 //
 // With integrator.type: arkode a step is instead (integration/ArkodeIntegrator.hpp):
-//   putInCellOrder(); ARKODE's explicit Runge-Kutta step, each stage calling
-//   stageRates(): findNeighbours; computeFluidPressure(); updateWalls(); computeAcceleration();
-//   the density rate. (Implicit viscosity, a step of its own, is refused with arkode.)
+//   putInCellOrder() (in parallel: redistribute()); ARKODE's explicit Runge-Kutta step, each
+//   stage calling stageRates(): findNeighbours; computeFluidPressure(); updateWalls();
+//   computeAcceleration(); the density rate. (Implicit viscosity, a step of its own, is refused
+//   with arkode.)
 
 #include "integration/ArkodeIntegrator.hpp"
 #include "integration/Leapfrog.hpp"
@@ -87,7 +88,6 @@ public:
 private:
     // Set-up.
     static void refuseCombinations(const io::SphDict& sph);
-    static void refuseInParallel(const solvers::CaseData<Dim>& data);
     void countParticles(); ///< particleCount_ and fluidCount_, over every rank
     void createWalls(const solvers::CaseData<Dim>& data);
     void createArkode(const solvers::CaseData<Dim>& data);
@@ -103,6 +103,9 @@ private:
     void updateDensity(double dt);
     void drift(double dt);
     void updateNeighbours();
+    /// Parallel: the owned particles to their ranks, in cell order there, the ghosts after
+    /// them, and the owned particles' lists.
+    void redistribute();
     void computeFluidPressure();
     void updateWalls(double t, double dt);
     void computeAcceleration();
@@ -121,6 +124,8 @@ private:
     void reorderByCell(); ///< putInCellOrder() without its timer
     void stageRates(double t, integration::ParticleState<Dim>& y,
                     integration::ParticleState<Dim>& rates);
+    /// Parallel: throws when a stage moved a particle beyond the ghosts' reach.
+    void checkStageReach() const;
     double physicalStableStep() const;
     void computeDensityRate();
 
@@ -168,6 +173,8 @@ private:
     std::unique_ptr<solvers::ImplicitViscosity<Dim>> implicitViscosity_; ///< when implicit
     typename solvers::ImplicitViscosity<Dim>::Result lastViscousSolve_;
     std::unique_ptr<integration::ArkodeIntegrator<Dim>> arkode_; ///< integrator arkode
+    integration::RankReductions arkodeRanks_; ///< a parallel run's, for ARKODE's norms
+    std::vector<Vec> stepStart_; ///< parallel arkode: the positions at the step's start
     typename integration::ArkodeIntegrator<Dim>::Settings arkodeSettings_;
     typename integration::ArkodeIntegrator<Dim>::Stats arkodeStats_;
     double arkodeNextStep_ = 0.0; ///< ARKODE's proposed step (adaptive), written for restarts

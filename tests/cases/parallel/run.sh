@@ -13,9 +13,10 @@
 # the function objects (surge front, column gauge,
 # summary, probes, wall pressure, and forces, which each rank sums over its own walls) write the
 # serial run's rows; a case with bad input fails once,
-# from rank 0, with exit status 1; what does not run in parallel yet (integrator arkode) is
-# refused at its key; implicit viscosity (SUNDIALS' MPI vector) on 2 and 3 ranks and across a
-# restart from 2 to 3, with mirrored (GMRES) and dynamic (PCG) walls, gives the serial answer;
+# from rank 0, with exit status 1; integrator arkode with fixed steps on 2 ranks and with
+# adaptive steps across a restart from 2 to 3 gives the serial answer and steps; implicit
+# viscosity (SUNDIALS' MPI vector) on 2 and 3 ranks and across a restart from 2 to 3, with
+# mirrored (GMRES) and dynamic (PCG) walls, gives the serial answer;
 # SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
 # the .pvd of a parallel run (Xvfb: the test takes the xvfb lock); reconstructCase merges the
 # pieces into the serial particles.vtp.
@@ -180,7 +181,7 @@ out=$(timeout 300 "$src/etc/paraview/pvpython" "$work/openInParaView.py" "$work/
 [ "$out" = "times 0 0.005 0.01 points 4658 4658 4658" ] || fail "ParaView on the 4 ranks' .pvd: $out"
 ok "ParaView opens the 4 ranks' .pvd (0/particles.vtp, then 0.005/ and 0.01/particles.pvtp): $out"
 
-# --- bad input, and what does not run in parallel yet -----------------------------------------
+# --- bad input ---------------------------------------------------------------------------------
 cp -r "$work/serial" "$work/broken" && rm -rf "$work/broken"/0.0*
 sed -i "s/^  endTime: .*/  endTime: -1/" "$work/broken/system/sphDict"
 status=0
@@ -189,13 +190,32 @@ mpi 2 "$work/broken" log || status=$?
 [ "$(grep -c '^Error' "$work/broken/log")" = 1 ] || { cat "$work/broken/log"; fail "bad input on 2 ranks: not one message"; }
 grep -q "endTime" "$work/broken/log" || fail "bad input: the message does not name endTime"
 ok "bad input on 2 ranks: exit 1, one message: $(grep '^Error' "$work/broken/log" | head -c 120)"
-cp -r "$work/serial" "$work/arkode" && rm -rf "$work/arkode"/0.0*
-printf 'integrator:\n  type: arkode\n' >> "$work/arkode/system/sphDict" # damBreak2D has none
-status=0
-mpi 2 "$work/arkode" log || status=$?
-[ "$status" = 1 ] && grep -q "key 'integrator.type'.*not yet available in a parallel run" "$work/arkode/log" ||
-    { cat "$work/arkode/log"; fail "integrator arkode was not refused in parallel"; }
-ok "integrator arkode refused in parallel at its key"
+
+# --- integrator arkode: each rank integrates its owned particles and its ghosts, ARKODE's norms
+# over the owned ones of every rank. Fixed steps on 2 ranks; adaptive steps on 2 ranks to 0.005 s,
+# then 3, against the serial runs, with the serial run's ARKODE steps and rejections.
+arkodeSteps() { cat "$@" | grep -o 'arkodeSteps = [0-9]*  rejectedSteps = [0-9]*' | md5sum; }
+for adaptive in false true; do
+    dir="$work/arkode-$adaptive"
+    cp -r "$work/serial" "$dir" && rm -rf "$dir"/0.0* "$dir"/*.pvd "$dir/log"
+    printf 'integrator:\n  type: arkode\n  arkode:\n    adaptive: %s\n' "$adaptive" >> "$dir/system/sphDict" # damBreak2D has none
+    cp -r "$dir" "$dir-parallel"
+    (cd "$dir" && wcsphSolver > log 2>&1) || fail "the serial dam break with arkode (adaptive $adaptive)"
+    if [ "$adaptive" = false ]; then
+        mpi 2 "$dir-parallel" log || { tail -5 "$dir-parallel/log"; fail "arkode on 2 ranks"; }
+        same "$dir/0.01/particles.vtp" "$dir-parallel/0.01/particles.pvtp" "arkode (fixed steps), 2 ranks against serial"
+        [ "$(grep -c '^Time = ' "$dir-parallel/log")" = "$(grep -c '^Time = ' "$dir/log")" ] || fail "arkode on 2 ranks took other steps"
+    else
+        sed -i "s/^  endTime: .*/  endTime: 0.005/" "$dir-parallel/system/sphDict"
+        mpi 2 "$dir-parallel" log.first || { tail -5 "$dir-parallel/log.first"; fail "adaptive arkode on 2 ranks"; }
+        restart "$dir-parallel"
+        mpi 3 "$dir-parallel" log.second || { tail -5 "$dir-parallel/log.second"; fail "adaptive arkode on 3 ranks"; }
+        same "$dir/0.01/particles.vtp" "$dir-parallel/0.01/particles.pvtp" "arkode (adaptive): 2 ranks to 0.005, then 3, against serial"
+        [ "$(arkodeSteps "$dir/log")" = "$(arkodeSteps "$dir-parallel/log.first" "$dir-parallel/log.second")" ] ||
+            fail "adaptive arkode in parallel: other ARKODE steps or rejections than the serial run"
+        ok "adaptive arkode: the serial run's ARKODE steps and rejections in each of its $(grep -c '^Time = ' "$dir/log") steps"
+    fi
+done
 
 # --- implicit viscosity: SUNDIALS' MPI vector over the owned particles, the ghosts' iterate -----
 # refreshed in every product. The dam break (Adami walls mirrored inside the operator: GMRES)
