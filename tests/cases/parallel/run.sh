@@ -257,16 +257,20 @@ cp -r "$work/serial" "$work/signal" && rm -rf "$work/signal"/0.0*
 sed -i "s/^  endTime: .*/  endTime: 5/" "$work/signal/system/sphDict"
 (cd "$work/signal" && timeout 300 mpirun --oversubscribe -np 2 wcsphSolver -parallel > log 2>&1) &
 runner=$!
-for _ in $(seq 1 100); do
-    grep -q "Wrote 0.005/" "$work/signal/log" 2>/dev/null && break
+# The ranks of this run (descendants of $runner), not mpirun, which would kill them at once, and
+# not the solvers of other tests. Wait (up to 120 s: ctest -j runs other tests beside, and a rank
+# that waits for another spins) until they run and have written 0.005/: a signal before the time
+# loop starts finds no handler of ours (the full suite once ran on to t = 5 s after one at 20 s).
+descendants() { local c; for c in $(pgrep -P "$1"); do echo "$c"; descendants "$c"; done; }
+solverRanks() { local pid; for pid in $(descendants "$runner"); do [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = wcsphSolver ] && echo "$pid"; done; true; }
+ranks=""
+for _ in $(seq 1 600); do
+    ranks=$(solverRanks)
+    [ -n "$ranks" ] && grep -q "Wrote 0.005/" "$work/signal/log" 2>/dev/null && break
     sleep 0.2
 done
-# The ranks of this run (descendants of $runner), not mpirun, which would kill them at once, and
-# not the solvers of other tests.
-descendants() { local c; for c in $(pgrep -P "$1"); do echo "$c"; descendants "$c"; done; }
-for pid in $(descendants "$runner"); do
-    [ "$(cat "/proc/$pid/comm" 2>/dev/null)" = wcsphSolver ] && kill -TERM "$pid" || true
-done
+[ -n "$ranks" ] || { kill "$runner" 2>/dev/null; fail "SIGTERM: the solver's ranks were not found"; }
+for pid in $ranks; do kill -TERM "$pid" 2>/dev/null || true; done
 wait "$runner" || true
 stopped=$(grep -a -o 'Signal 15 received: wrote the state at t = [0-9.e-]* s to [0-9.e-]*/' "$work/signal/log" | sed 's/.* to //; s/\/$//' || true)
 [ -n "$stopped" ] || { tail -5 "$work/signal/log"; fail "SIGTERM: no state written"; }
