@@ -56,9 +56,8 @@ set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorial
 # paraview too: etc/sanitize leaves them out, since in two of three runs of the sanitize build's
 # case tests ParaView could not connect to its Xvfb ('bad X server connection', three displays
 # in a row, one second apart). A release run at a fresh clone showed it once too (slosh3DCylinder
-# in case.tutorialsOpenInParaView). The cause found later: the server demanded the cookie of
-# xvfb-run's temporary authorisation file, which was gone; etc/paraview/pvpython now starts its
-# own Xvfb (-displayfd, no authorisation file) and stops it when it ends.
+# in case.tutorialsOpenInParaView); the cause is not found yet, and etc/paraview/pvpython now
+# tries five displays over 15 s and prints what the last attempt said.
 set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
                      case.tutorialsOpenInParaView PROPERTIES LABELS "case;paraview")
 

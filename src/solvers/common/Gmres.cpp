@@ -6,8 +6,11 @@
 
 #include "solvers/common/SundialsSupport.hpp"
 
+#include <nvector/nvector_openmp.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <omp.h>
 
 #include <algorithm>
 

@@ -9,9 +9,13 @@
 #include "solvers/common/ParallelParticles.hpp"
 #include "solvers/common/SundialsSupport.hpp"
 
+#include <nvector/nvector_mpiplusx.h>
+#include <nvector/nvector_openmp.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_pcg.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
+
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +24,7 @@
 namespace sluice::solvers {
 
 using sundials::check;
+using sundials::orderedDotProduct;
 
 namespace {
 
