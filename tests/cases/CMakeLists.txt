@@ -53,11 +53,10 @@ set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorial
                      case.installedPrefixAndConsumer case.tutorialsOpenInParaView
                      PROPERTIES RESOURCE_LOCK xvfb)
 # The tests of what ParaView (Debian's, not built here) makes of the cases carry the label
-# paraview too: etc/sanitize leaves them out, since in two of three runs of the sanitize build's
-# case tests ParaView could not connect to its Xvfb ('bad X server connection', three displays
-# in a row, one second apart). A release run at a fresh clone showed it once too (slosh3DCylinder
-# in case.tutorialsOpenInParaView); the cause is not found yet, and etc/paraview/pvpython now
-# tries five displays over 15 s and prints what the last attempt said.
+# paraview too; they run in the release build only (etc/sanitize leaves them out). Their
+# intermittent 'bad X server connection' came from Xvfb resetting when its last client left:
+# ParaView's second connection, opened just after it closed its first, met the reset under
+# load. etc/paraview/pvpython and paraviewView/run.sh start Xvfb with -noreset.
 set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
                      case.tutorialsOpenInParaView PROPERTIES LABELS "case;paraview")
 

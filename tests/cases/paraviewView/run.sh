@@ -9,12 +9,17 @@
 #   nothing cut off at the edges (the whole tank in view) and the tank filling the frame;
 # - slosh3DCylinder after particleGen alone (its 0/ time; 3D, z up, a placed surface): the same
 #   headless frame, the same checks;
-# - view.py without SLUICE_DIR exits 1, its traceback saying to source etc/bashrc.
+# - view.py without SLUICE_DIR exits 1, its traceback saying to source etc/bashrc;
+# - no X server of these runs is left running (after a failed connection xvfb-run was seen to
+#   leave its Xvfb running, holding the test's output open; the test takes the xvfb resource
+#   lock, so any new Xvfb is its own).
 set -uo pipefail
 src="${SLUICE_DIR:?}"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
+xvfbs() { ps -C Xvfb -o pid=,stat= | awk '$2 !~ /Z/ {print $1}' | sort; }
+xvfbsBefore=$(xvfbs)
 passed=0
 failed=0
 check() {
@@ -97,7 +102,7 @@ log.close()
 os._exit(0)
 PY
     (cd "$work" && HOME="$work/home" PYTHONPATH="$modules" timeout 120 xvfb-run -a -n "$((100 + RANDOM % 800))" \
-        -s "-screen 0 1280x1024x24" paraview --script="$c/gui.py" > "$work/gui.out" 2>&1)
+        -s "-screen 0 1280x1024x24 -noreset" paraview --script="$c/gui.py" > "$work/gui.out" 2>&1)
     sed 's/^/  /' "$work/gui.log" 2> /dev/null
     check "damBreak2D in the GUI: paraview --script runs view.py at the last time" 'grep -q "shown at 0.05 s" "$work/gui.log" && ! grep -q Traceback "$work/gui.log" && [ -s "$work/gui.png" ]'
     check "damBreak2D in the GUI: the frame, at the size of the window, is a view of the case" 'frame "$work/gui.png"'
@@ -120,6 +125,15 @@ check "slosh3DCylinder: the frame is a view of the case" 'frame "$s/view.png"'
 err=$(cd "$c" && env -u SLUICE_DIR /usr/bin/python3 view.py --screenshot none.png 2>&1)
 status=$?
 check "view.py without SLUICE_DIR exits 1 and says to source etc/bashrc" '[ "$status" -eq 1 ] && [[ "$err" == *"No module named '"'"'viewCase'"'"'"* ]] && [[ "$err" == *"source Sluice'"'"'s etc/bashrc"* ]] && [ ! -e "$c/none.png" ]'
+
+# The servers of these runs are gone (xvfb-run stops its own; allow them 5 s to exit).
+for _ in $(seq 50); do
+    left=$(comm -13 <(echo "$xvfbsBefore") <(xvfbs) | tr '\n' ' ')
+    [ -z "${left// /}" ] && break
+    sleep 0.1
+done
+check "no X server of these runs is left running" '[ -z "${left// /}" ]'
+[ -z "${left// /}" ] || { ps -o pid,args -p "$(echo $left | tr " " ,)" | sed 's/^/  /'; kill $left 2>/dev/null; }
 
 echo "$passed passed, $failed failed"
 exit "$fail"
