@@ -533,10 +533,12 @@ void WcsphSolver<Dim, Kernel>::checkStageReach() const {
     }
     moved2 = parallel_->communicator().max(moved2);
     if (moved2 > half * half) {
-        throw std::runtime_error(
+        // Every rank has the same largest move: the run loop treats it as a blow-up of the step
+        // (one message, the last good state written), not as one rank's failure.
+        throw solvers::CollectiveError(
             "a stage of the ARKODE step moved a particle " + core::formatNumber(std::sqrt(moved2)) +
             " m, more than the ghosts reach in a parallel run (" + core::formatNumber(half) +
-            " m); take smaller steps (time.courantNumber, time.maxDeltaT)");
+            " m); take smaller steps (time.fixedDeltaT, time.courantNumber, time.maxDeltaT)");
     }
 }
 

@@ -14,7 +14,8 @@
 # summary, probes, wall pressure, and forces, which each rank sums over its own walls) write the
 # serial run's rows; a case with bad input fails once,
 # from rank 0, with exit status 1; integrator arkode with fixed steps on 2 ranks and with
-# adaptive steps across a restart from 2 to 3 gives the serial answer and steps; implicit
+# adaptive steps across a restart from 2 to 3 gives the serial answer and steps, and an ARKODE
+# stage that moves a particle beyond the ghosts' reach ends the run as a blow-up; implicit
 # viscosity (SUNDIALS' MPI vector) on 2 and 3 ranks and across a restart from 2 to 3, with
 # mirrored (GMRES) and dynamic (PCG) walls, gives the serial answer;
 # SIGTERM to the ranks writes the state as a complete parallel time directory; ParaView opens
@@ -216,6 +217,24 @@ for adaptive in false true; do
         ok "adaptive arkode: the serial run's ARKODE steps and rejections in each of its $(grep -c '^Time = ' "$dir/log") steps"
     fi
 done
+
+# A stage that moves a particle further than the ghosts reach (fixedDeltaT 0.02 s, 645 times the
+# stable step) ends the run as a blow-up of the step: exit 2, one message, from rank 0, naming
+# fixedDeltaT, and the last good state (t = 0) written as a parallel time directory. (Before, every
+# rank printed it and called MPI_Abort, and no state was written.)
+dir="$work/arkodeReach"
+cp -r "$work/serial" "$dir" && rm -rf "$dir"/0.0* "$dir"/*.pvd "$dir/log"
+sed -i "s/^time:/time:\n  fixedDeltaT: 0.02/" "$dir/system/sphDict"
+printf 'integrator:\n  type: arkode\n' >> "$dir/system/sphDict"
+status=0
+mpi 2 "$dir" log || status=$?
+[ "$status" = 2 ] || { tail -5 "$dir/log"; fail "a stage beyond the ghosts' reach: exit status $status, expected 2"; }
+[ "$(grep -c '^Error' "$dir/log")" = 1 ] || { cat "$dir/log"; fail "a stage beyond the ghosts' reach: not one message"; }
+grep -q "^Error: the simulation blew up in the step from t = 0 s.*a stage of the ARKODE step moved a particle.*time.fixedDeltaT" "$dir/log" ||
+    { cat "$dir/log"; fail "a stage beyond the ghosts' reach: not the blow-up message naming fixedDeltaT"; }
+grep -q "The last good state (t = 0 s)" "$dir/log" && [ -s "$dir/0/particles.pvtp" ] ||
+    fail "a stage beyond the ghosts' reach: the last good state was not written"
+ok "a stage beyond the ghosts' reach on 2 ranks: exit 2, one message, the state of t = 0 written: $(grep '^Error' "$dir/log" | cut -c1-110)"
 
 # --- implicit viscosity: SUNDIALS' MPI vector over the owned particles, the ghosts' iterate -----
 # refreshed in every product. The dam break (Adami walls mirrored inside the operator: GMRES)
