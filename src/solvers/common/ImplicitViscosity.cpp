@@ -6,6 +6,7 @@
 #include "ImplicitViscosity.hpp"
 
 #include "core/Parallel.hpp"
+#include "solvers/common/GhostedIterate.hpp"
 #include "solvers/common/ParallelParticles.hpp"
 #include "solvers/common/SundialsSupport.hpp"
 
@@ -76,10 +77,8 @@ const typename ImplicitViscosity<Dim>::Vec* ImplicitViscosity<Dim>::withGhosts(c
     if (!ranks_) {
         return v;
     }
-    iterate_.resize(n);
-    std::copy(v, v + size_, iterate_.begin());
-    ranks_->refresh(iterate_);
-    return iterate_.data();
+    return solvers::iterateWithGhosts(v, size_, n, iterate_,
+                                      [this](std::vector<Vec>& all) { ranks_->refresh(all); });
 }
 
 template <int Dim>

@@ -44,6 +44,7 @@
 //   time: {courantNumber: 0.0667}
 
 #include "core/Parallel.hpp"
+#include "solvers/common/GhostedIterate.hpp"
 #include "solvers/common/Gmres.hpp"
 #include "solvers/iisph/IisphFields.hpp"
 #include "solvers/iisph/PairKernels.hpp"
@@ -150,10 +151,7 @@ private:
         if (!ranks.refreshScalars) {
             return iterate;
         }
-        iterate_.resize(n);
-        std::copy(iterate, iterate + rows, iterate_.begin());
-        ranks.refresh(iterate_);
-        return iterate_.data();
+        return solvers::iterateWithGhosts(iterate, rows, n, iterate_, ranks.refreshScalars);
     }
 
     double relativeTolerance_;
