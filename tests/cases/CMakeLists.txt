@@ -47,8 +47,10 @@ set_tests_properties(case.threadsChangeNothing PROPERTIES LABELS case ENVIRONMEN
                      TIMEOUT 600 PROCESSORS 2)
 
 # Tests that start an X server (Xvfb, for ParaView) take turns: xvfb-run -a picks a free display
-# number and then starts the server, and two doing so at once met at one number (ParaView aborted
-# with 'bad X server connection').
+# number and then starts the server, so two doing so at once can meet at one number; and
+# case.tutorialsOpenInParaView counts the Xvfb servers its runs leave behind, which it can only
+# do while no other test starts one. (The 'bad X server connection' once put down to the first
+# was, where traced, Xvfb's reset: see the paraview label below.)
 set_tests_properties(case.damBreak2D.particleGenInParaView case.geometryTutorials
                      case.installedPrefixAndConsumer case.tutorialsOpenInParaView
                      PROPERTIES RESOURCE_LOCK xvfb)
