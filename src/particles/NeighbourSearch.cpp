@@ -318,9 +318,10 @@ void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions) {
 
 template <int Dim>
 void NeighbourSearch<Dim>::findNeighbours(const std::vector<Vec>& positions,
-                                          const std::vector<std::int32_t>& kind) {
+                                          const std::vector<std::int32_t>& kind,
+                                          std::size_t listed) {
     build(positions);
-    listNeighbours(positions, kind);
+    listNeighbours(positions, kind, listed);
 }
 
 template <int Dim>

@@ -83,7 +83,9 @@ public:
     /// build(), then the neighbour lists, where only particles of kind 0 (fluid) get every
     /// neighbour: any other particle (a wall) lists only its kind-0 neighbours, and nothing
     /// at all when no kind-0 particle is near, which spares the walls far from the fluid.
-    void findNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind);
+    /// Only the first `listed` particles get lists (listNeighbours).
+    void findNeighbours(const std::vector<Vec>& positions, const std::vector<std::int32_t>& kind,
+                        std::size_t listed = std::numeric_limits<std::size_t>::max());
     /// After build(positions) and a reorder of the particles by cellOrder(): the cell list of
     /// the reordered positions without binning them again (cellOrder() becomes the identity).
     void adoptCellOrder();

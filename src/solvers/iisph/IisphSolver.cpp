@@ -395,8 +395,7 @@ void IisphSolver<Dim, Kernel>::updateNeighbours() {
         }
         solvers::withWarmStart(implicitViscosity_.get(), set_.size(),
                                [&](auto&... warm) { parallel_->appendGhosts(set_, warm...); });
-        search_.build(set_.position);
-        search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
+        search_.findNeighbours(set_.position, set_.kind, parallel_->owned());
         fields_.resize(set_.size());
         viscousVelocity_.resize(set_.size(), Vec::Zero());
         countParticles();

@@ -499,11 +499,8 @@ void WcsphSolver<Dim, Kernel>::stageRates(double t, integration::ParticleState<D
         const solvers::StageTimer timer(stageTimes_.neighbours);
         if (parallel_) {
             checkStageReach();
-            search_.build(set_.position);
-            search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
-        } else {
-            search_.findNeighbours(set_.position, set_.kind);
         }
+        search_.findNeighbours(set_.position, set_.kind, ownedCount());
     }
     computeFluidPressure();
     updateWalls(t, 0.0);
@@ -628,8 +625,7 @@ void WcsphSolver<Dim, Kernel>::redistribute() {
     solvers::withWarmStart(implicitViscosity_.get(), set_.size(), [&](auto&... warm) {
         parallel_->appendGhosts(set_, acceleration_, densityRate_, warm...);
     });
-    search_.build(set_.position);
-    search_.listNeighbours(set_.position, set_.kind, parallel_->owned());
+    search_.findNeighbours(set_.position, set_.kind, parallel_->owned());
     const std::size_t n = set_.size();
     viscousVelocity_.resize(n, Vec::Zero());
     pOverRho2_.resize(n, 0.0);
