@@ -114,6 +114,9 @@ int main(int argc, char** argv) {
     const std::string which = argc > 3 ? argv[3] : "both";
     const bool verbose = argc > 4 && std::string(argv[4]) == "verbose";
     const double skin = argc > 5 ? std::atof(argv[5]) : -1.0; // < 0: the solver's default
+    if (!bench::knownSetting("iisphDamBreak3D", which)) {
+        return 1;
+    }
     if (which == "both" || which == "likeForLike") {
         run<kernels::CubicSpline<3>>("like-for-like", n, steps, endTime, "cubicSpline", 1.0,
                                      verbose, skin);

@@ -90,6 +90,9 @@ int main(int argc, char** argv) {
     const int steps = argc > 2 ? std::atoi(argv[2]) : 40;
     const std::string which = argc > 3 ? argv[3] : "both";
     const double skin = argc > 4 ? std::atof(argv[4]) : -1.0; // < 0: the case default
+    if (!bench::knownSetting("wcsphDamBreak3D", which)) {
+        return 1;
+    }
     if (which == "both" || which == "likeForLike") {
         run<kernels::CubicSpline<3>>("like-for-like", n, steps, "cubicSpline", 1.0, skin);
     }
