@@ -39,7 +39,8 @@ template <class Model, class Vec>
 double densityDiffusion(const DiffusionParameters& p, double rhoa, double rhob, double mb,
                         const Vec& rab, double r2, const Vec& gradW, const Vec& gravity) {
     const double d = Model::difference(rhoa, rhob, rab, gravity, p.rho0OverC02);
-    return p.scale * d * rab.dot(gradW) / (r2 + p.eta2) * mb / rhob;
+    // One division per pair: the pair loops wait on the divider (bench/README.md).
+    return p.scale * d * rab.dot(gradW) * mb / ((r2 + p.eta2) * rhob);
 }
 
 } // namespace sluice::models

@@ -76,7 +76,8 @@ public:
     template <class Vec>
     Vec pair(double mb, double rhoa, double rhob, const Vec& rab, double r2, const Vec& vab,
              const Vec& gradW) const {
-        return (mb * coefficient_ / (rhoa * rhob) * vab.dot(rab) / (r2 + eta2_)) * gradW;
+        // One division per pair: the pair loops wait on the divider (bench/README.md).
+        return (mb * coefficient_ * vab.dot(rab) / (rhoa * rhob * (r2 + eta2_))) * gradW;
     }
 
     // The pair term is linear in v_ab: pair = apply(coefficient, r_ab, v_ab), the form the

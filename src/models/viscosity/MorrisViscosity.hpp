@@ -81,7 +81,8 @@ public:
     template <class Vec>
     Vec pair(double mb, double rhoa, double rhob, const Vec& rab, double r2, const Vec& vab,
              const Vec& gradW) const {
-        return (mb * twoMu_ / (rhoa * rhob) * rab.dot(gradW) / (r2 + eta2_)) * vab;
+        // One division per pair: the pair loops wait on the divider (bench/README.md).
+        return (mb * twoMu_ * rab.dot(gradW) / (rhoa * rhob * (r2 + eta2_))) * vab;
     }
 
     // The pair term is linear in v_ab: pair = apply(coefficient, r_ab, v_ab), the form the
