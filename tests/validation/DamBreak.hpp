@@ -7,7 +7,8 @@
 //   farthest fluid particle with at least 3 fluid neighbours within the kernel support (no lone
 //   splashes);
 // - the column height at the back wall h/(2a) against tau = t sqrt(g/a) (Table 6), largest
-//   relative error over tau in [0.5, 2.5].
+//   relative error over tau in [0.5, 2.5], with its sign and the tau where it is (the tests print
+//   them: the WCSPH runs' largest is at tau 1.84, the column 4.9 % low, doc/validation.md).
 
 #include "RefData.hpp"
 #include "ValidationCase.hpp"
@@ -25,6 +26,8 @@ struct DamBreakErrors {
     double front = 0.0;          ///< the same with the best shift
     double shift = 0.0;          ///< that shift of T
     double column = 0.0;         ///< largest relative error of the column height
+    double columnSigned = 0.0;   ///< that error with its sign (negative: the column is low)
+    double columnTau = 0.0;      ///< the tau of Table 6 where it is
 };
 
 class DamBreakHistory {
@@ -90,7 +93,12 @@ public:
             const double t = table6["tau"][i];
             if (t >= 0.5 && t <= 2.5) {
                 const double h = interpolate(tau_, height_, t);
-                e.column = std::max(e.column, std::abs(h - table6["eta"][i]) / table6["eta"][i]);
+                const double error = (h - table6["eta"][i]) / table6["eta"][i];
+                if (std::abs(error) > e.column) {
+                    e.column = std::abs(error);
+                    e.columnSigned = error;
+                    e.columnTau = t;
+                }
             }
         }
         return e;

@@ -125,11 +125,13 @@ TEST(IisphDamBreak, FollowsMartinMoyceWithTenTimesTheWcsphStep) {
     const auto e = history.errors();
     const double iisphMeanStep = 0.2 / double(stats.steps);
     std::printf("iisph damBreak2D: surge front RMS error %.2f %% unshifted, %.2f %% with T shifted "
-                "by %.2f; column height max error %.2f %%; mean step %.3g s = %.1f x WCSPH's %.3g "
-                "s; worst mean compression of a step %.3f %%, worst particle %.2f %%; %.1f "
-                "pressure iterations per step; wall time %.1f s (WCSPH %.1f s)\n",
-                100.0 * e.frontUnshifted, 100.0 * e.front, e.shift, 100.0 * e.column, iisphMeanStep,
-                iisphMeanStep / wcsphMeanStep, wcsphMeanStep, 100.0 * stats.worstMeanCompression,
+                "by %.2f; column height max error %.2f %% (%+.2f %% at tau %.2f); mean step %.3g "
+                "s = %.1f x WCSPH's %.3g s; worst mean compression of a step %.3f %%, worst "
+                "particle %.2f %%; %.1f pressure iterations per step; wall time %.1f s (WCSPH "
+                "%.1f s)\n",
+                100.0 * e.frontUnshifted, 100.0 * e.front, e.shift, 100.0 * e.column,
+                100.0 * e.columnSigned, e.columnTau, iisphMeanStep, iisphMeanStep / wcsphMeanStep,
+                wcsphMeanStep, 100.0 * stats.worstMeanCompression,
                 100.0 * stats.worstMaxCompression, double(stats.iterations) / double(stats.steps),
                 iisphSeconds, wcsphSeconds);
     EXPECT_LT(e.front, 0.05);

@@ -25,10 +25,10 @@ TEST(WcsphDamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
     const auto e = validation::runDamBreak(solver, log, rc);
     ASSERT_EQ(rc, 0) << log.str();
     std::printf("damBreak2D: surge front RMS error over T in [1, 3]: %.2f %% unshifted, %.2f %% "
-                "with T shifted by %.2f; column height max error over tau in [0.5, 2.5]: %.2f %%; "
-                "soundSpeed %.4g m/s\n",
+                "with T shifted by %.2f; column height max error over tau in [0.5, 2.5]: %.2f %% "
+                "(%+.2f %% at tau %.2f); soundSpeed %.4g m/s\n",
                 100.0 * e.frontUnshifted, 100.0 * e.front, e.shift, 100.0 * e.column,
-                solver.soundSpeed());
+                100.0 * e.columnSigned, e.columnTau, solver.soundSpeed());
     EXPECT_LT(e.front, 0.05);
     EXPECT_LE(e.shift, 0.2);
     EXPECT_LT(e.column, 0.05);
