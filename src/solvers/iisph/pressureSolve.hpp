@@ -20,21 +20,22 @@
 // least minIterations, or after maxIterations. The clamp at zero is the free surface. The
 // error counts |rho - rho0|: a signed sum let compressed and expanded particles cancel.
 //
-// warmStart (default 0.5, Ihmsen et al. 2014, Sec. 3.3) is the fraction of the last step's
-// pressure the solve starts from. The density error cannot see a pressure error that varies
-// slowly in space (its Laplacian is small), so a solve that stops at maxDensityError keeps much
-// of its first iterate. From half the last pressure at 0.1 %, a 2D tank at rest (Wendland C2
-// h/dx 1.39, dt 1 ms, 40 particles deep) falls a little in every step and bounces, up to
-// 0.2 m/s; from all of it the tank stays below 0.008 m/s, but the dam break's pressure lags its
-// flow (tutorials/wcsph/damBreak2D with iisph at a/dx 100: front 10.7 %, column 22 %, against
-// 4.5 and 5.0 % from half), and where no free surface anchors the pressure level its constant
-// part drifts: the periodic Poiseuille channel (iisph cleary, L/dx 20) blew up by t = 0.11 s,
-// the Stokes plate's error grew from 0.4 to 4.1 %. Solved to 1e-5 the two starts agree (front
-// 3.97 %, column 4.6 to 5.1 %; 8 and 5 times the time of 0.1 %), but so solved the
-// interior of tutorials/iisph/damBreak2D expands by 0.23 % (from half) to 0.48 % (3e-5 from all),
-// against 0.13 % at 0.1 % from half: the source max(rho, rho0) (predictAdvection.hpp) never
-// restores an expansion, and a looser solve hides it. Hence 0.5 and 0.1 % stay the defaults
-// (doc/validation.md, tank at rest).
+// warmStart (default 0.5, Ihmsen et al. 2014, Sec. 3.3) is the fraction of the last step's pressure
+// the solve starts from. The density error cannot see a pressure error that varies slowly in space
+// (its Laplacian is small), so a solve that stops at maxDensityError keeps much of its first
+// iterate. From half the last pressure at 0.1 %, a 2D tank at rest (Wendland C2 h/dx 1.39, dt 1 ms,
+// 40 particles deep) falls a little in every step and bounces, up to 0.2 m/s; from all of it the
+// tank stays below 0.008 m/s, but the dam break's pressure lags its flow
+// (tutorials/wcsph/damBreak2D with iisph at a/dx 100: front 10.7 %, column 22 %, against 4.5 and
+// 5.0 % from half; the carried pressure is too high: at 0.1 % the interior of
+// tutorials/iisph/damBreak2D expands by 1.3 to 1.6 %, which the source max(rho, rho0) cannot see),
+// and where no free surface anchors the pressure level its constant part drifts: the periodic
+// Poiseuille channel (iisph cleary, L/dx 20) blew up by t = 0.11 s, the Stokes plate's error grew
+// from 0.4 to 4.1 %. Solved to 1e-5 the two starts agree (front 3.97 %, column 4.6 to 5.1 %; 8 and
+// 5 times the time of 0.1 %), but so solved the interior of tutorials/iisph/damBreak2D expands by
+// 0.23 % (from half) to 0.48 % (3e-5 from all), against 0.13 % at 0.1 % from half: the source
+// max(rho, rho0) (predictAdvection.hpp) never restores an expansion, and a looser solve hides it.
+// Hence 0.5 and 0.1 % stay the defaults (doc/validation.md, tank at rest).
 //
 // omega: the sweep multiplies a pressure mode of wavevector k by 1 - omega mu(k), with mu the
 // eigenvalue of D^-1 A, so it converges for omega < 2 / mu_max; on the lattice mu_max follows
