@@ -25,9 +25,10 @@ struct DamBreakErrors {
     double frontUnshifted = 0.0; ///< RMS relative error of the front, no shift
     double front = 0.0;          ///< the same with the best shift
     double shift = 0.0;          ///< that shift of T
-    double column = 0.0;         ///< largest relative error of the column height
-    double columnSigned = 0.0;   ///< that error with its sign (negative: the column is low)
+    double columnSigned = 0.0;   ///< the column height's largest relative error, signed
     double columnTau = 0.0;      ///< the tau of Table 6 where it is
+    /// The largest relative error of the column height.
+    double column() const { return std::abs(columnSigned); }
 };
 
 class DamBreakHistory {
@@ -94,8 +95,7 @@ public:
             if (t >= 0.5 && t <= 2.5) {
                 const double h = interpolate(tau_, height_, t);
                 const double error = (h - table6["eta"][i]) / table6["eta"][i];
-                if (std::abs(error) > e.column) {
-                    e.column = std::abs(error);
+                if (std::abs(error) > e.column()) {
                     e.columnSigned = error;
                     e.columnTau = t;
                 }

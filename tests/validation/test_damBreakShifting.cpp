@@ -36,10 +36,10 @@ void followsMartinMoyceWithShifting(const std::string& solverName) {
                 "%.2f %% with T shifted by %.2f; column height max error %.2f %% (%+.2f %% at tau "
                 "%.2f)\n",
                 solverName.c_str(), 100.0 * e.frontUnshifted, 100.0 * e.front, e.shift,
-                100.0 * e.column, 100.0 * e.columnSigned, e.columnTau);
+                100.0 * e.column(), 100.0 * e.columnSigned, e.columnTau);
     EXPECT_LT(e.front, 0.05);
     EXPECT_LE(e.shift, 0.2);
-    EXPECT_LT(e.column, 0.05);
+    EXPECT_LT(e.column(), 0.05);
 }
 
 } // namespace

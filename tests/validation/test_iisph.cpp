@@ -129,14 +129,14 @@ TEST(IisphDamBreak, FollowsMartinMoyceWithTenTimesTheWcsphStep) {
                 "s = %.1f x WCSPH's %.3g s; worst mean compression of a step %.3f %%, worst "
                 "particle %.2f %%; %.1f pressure iterations per step; wall time %.1f s (WCSPH "
                 "%.1f s)\n",
-                100.0 * e.frontUnshifted, 100.0 * e.front, e.shift, 100.0 * e.column,
+                100.0 * e.frontUnshifted, 100.0 * e.front, e.shift, 100.0 * e.column(),
                 100.0 * e.columnSigned, e.columnTau, iisphMeanStep, iisphMeanStep / wcsphMeanStep,
                 wcsphMeanStep, 100.0 * stats.worstMeanCompression,
                 100.0 * stats.worstMaxCompression, double(stats.iterations) / double(stats.steps),
                 iisphSeconds, wcsphSeconds);
     EXPECT_LT(e.front, 0.05);
     EXPECT_LE(e.shift, 0.2);
-    EXPECT_LT(e.column, 0.05);
+    EXPECT_LT(e.column(), 0.05);
     EXPECT_GE(iisphMeanStep, 10.0 * wcsphMeanStep);
     EXPECT_LE(stats.worstMeanCompression, 0.001);
     EXPECT_LE(stats.worstMaxCompression, 0.01);

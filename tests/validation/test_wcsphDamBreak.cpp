@@ -27,11 +27,11 @@ TEST(WcsphDamBreak, SurgeFrontAndColumnHeightFollowMartinMoyce) {
     std::printf("damBreak2D: surge front RMS error over T in [1, 3]: %.2f %% unshifted, %.2f %% "
                 "with T shifted by %.2f; column height max error over tau in [0.5, 2.5]: %.2f %% "
                 "(%+.2f %% at tau %.2f); soundSpeed %.4g m/s\n",
-                100.0 * e.frontUnshifted, 100.0 * e.front, e.shift, 100.0 * e.column,
+                100.0 * e.frontUnshifted, 100.0 * e.front, e.shift, 100.0 * e.column(),
                 100.0 * e.columnSigned, e.columnTau, solver.soundSpeed());
     EXPECT_LT(e.front, 0.05);
     EXPECT_LE(e.shift, 0.2);
-    EXPECT_LT(e.column, 0.05);
+    EXPECT_LT(e.column(), 0.05);
 }
 
 // Monaghan's artificial viscosity (viscosity.model: artificial; doc/theory.md §6.4) at alpha
@@ -54,13 +54,13 @@ TEST(WcsphDamBreak, ArtificialViscosityFollowsMartinMoyce) {
         std::printf("damBreak2D, artificial viscosity alpha %s: surge front RMS error %.2f %% "
                     "unshifted, %.2f %% with T shifted by %.2f; column height max error %.2f %%\n",
                     alpha.c_str(), 100.0 * e.frontUnshifted, 100.0 * e.front, e.shift,
-                    100.0 * e.column);
+                    100.0 * e.column());
         return e;
     };
     const auto dualSphysics = run("0.01");
     const auto inviscid = run("0");
     EXPECT_LT(dualSphysics.front, 0.05);
     EXPECT_LE(dualSphysics.shift, 0.2);
-    EXPECT_LT(inviscid.column, 0.05);
-    EXPECT_GT(dualSphysics.column, inviscid.column);
+    EXPECT_LT(inviscid.column(), 0.05);
+    EXPECT_GT(dualSphysics.column(), inviscid.column());
 }
