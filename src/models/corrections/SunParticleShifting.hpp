@@ -17,14 +17,23 @@
 // lambda_a < surfaceThreshold (0.55): a surface particle, not shifted; lambda_a <
 // nearSurfaceThreshold (0.9): the component of dr_a along the surface normal n_a =
 // -sum_b V_b grad_a W_ab / |...| (pointing out of the fluid) is removed, so the particle slides
-// along the surface. A shift is capped at 0.1 dx, and C Ma at 0.1: on a jittered periodic
-// lattice (Wendland C2, h/dx 1.3 and 2) 100 shifts made the kernel-sum spread fall at C Ma 0.05
-// and 0.1 and grow from 0.2 (the diffusion the shift is becomes unstable; at h/dx 2 the spread
-// went from 5e-4 to 2e-2). IISPH has no sound speed: its Ma is U_max dt / (2h), the step's largest
-// displacement over the kernel's reach (0.2 at the velocity-CFL step 0.4 h / U_max, so IISPH
-// shifts at the cap whenever the CFL sets its step). C = `coefficient`, default 1: with C Ma taken
-// as U_max dt / h of our step (Courant 0.25, a quarter of that), the Taylor-Green vortex at
-// Re 100 (L/dx 50, h/dx 2) lost 21 % of its kinetic energy by t = L/U; with C = 1, +0.6 %.
+// along the surface. Where such a particle has wall neighbours, a component of dr_a towards the
+// walls, along g_a = sum_(b wall) V_b grad_a W_ab, is removed too: where the surface runs along a
+// wall (a jet up a wall), n_a, to which the wall particles contribute, is nearly the wall's
+// normal, and its tilt leaves a drift into the wall that nothing stops, since a shift does not
+// change WCSPH's density and so the wall's pressure does not rise (the jet of
+// tutorials/wcsph/damBreakImpact2D leaked through the far wall at t = 0.79 s; with this it runs
+// to its end). Inside the fluid the shift keeps its wall component, both ways: removed there
+// when it points into a wall, the particles drift away from the walls (the lid-driven cavity's
+// centreline error rose from 2.2 % to 27 % of U); with no shift at all near walls the fluid the
+// lid drives into a corner leaked through it. A shift is capped at 0.1 dx, and C Ma at 0.1: on a
+// jittered periodic lattice (Wendland C2, h/dx 1.3 and 2) 100 shifts made the kernel-sum spread
+// fall at C Ma 0.05 and 0.1 and grow from 0.2 (the diffusion the shift is becomes unstable; at h/dx
+// 2 the spread went from 5e-4 to 2e-2). IISPH has no sound speed: its Ma is U_max dt / (2h), the
+// step's largest displacement over the kernel's reach (0.2 at the velocity-CFL step 0.4 h / U_max,
+// so IISPH shifts at the cap whenever the CFL sets its step). C = `coefficient`, default 1: with C
+// Ma taken as U_max dt / h of our step (Courant 0.25, a quarter of that), the Taylor-Green vortex
+// at Re 100 (L/dx 50, h/dx 2) lost 21 % of its kinetic energy by t = L/U; with C = 1, +0.6 %.
 //
 // Example specification (system/sphDict):
 //   particleShifting:
@@ -57,13 +66,14 @@ namespace sluice::models {
 enum class ShiftPlace : std::uint8_t { inside, nearSurface, surface };
 
 /// The arrays a shift works in: V_b = m_b / rho_b of every particle (formed once per shift, not
-/// once per pair), each particle's shift before its scale C Ma (2h)^2 and cap (zero for walls and
-/// surface particles), and where the particle stands.
+/// once per pair), whether it is a wall particle, each particle's shift before its scale
+/// C Ma (2h)^2 and cap (zero for walls and surface particles), and where the particle stands.
 template <int Dim>
 struct ShiftScratch {
     std::vector<Eigen::Matrix<double, Dim, 1>> shift;
     std::vector<double> volume;
     std::vector<ShiftPlace> place;
+    std::vector<double> isWall;     ///< 1 for a wall particle, 0 for a fluid one
     double inverseKernelAtDx = 1.0; ///< 1 / W(dx)
 };
 
@@ -132,12 +142,14 @@ public:
         long nearSurface = 0;
     };
 
-    /// The three sums of particle a: the shift's (without its scale), the colour gradient
-    /// -sum_b V_b grad_a W_ab and L_a.
+    /// The four sums of particle a: the shift's (without its scale), the colour gradient
+    /// sum_b V_b grad_a W_ab, its walls' part and L_a.
     template <int Dim>
     struct Sums {
         Eigen::Matrix<double, Dim, 1> shift = Eigen::Matrix<double, Dim, 1>::Zero();
         Eigen::Matrix<double, Dim, 1> colourGradient = Eigen::Matrix<double, Dim, 1>::Zero();
+        Eigen::Matrix<double, Dim, 1> wallGradient =
+            Eigen::Matrix<double, Dim, 1>::Zero(); ///< g_a: the walls' part of colourGradient
         Eigen::Matrix<double, Dim, Dim> L =
             Eigen::Matrix<double, Dim, Dim>::Zero(); ///< upper triangle
     };
@@ -150,12 +162,14 @@ public:
         scratch.shift.resize(set.size());
         scratch.volume.resize(set.size());
         scratch.place.resize(set.size());
+        scratch.isWall.resize(set.size());
         scratch.inverseKernelAtDx = 1.0 / W.W(dx);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t b = 0; b < n; ++b) {
             scratch.volume[b] = set.mass[b] / set.density[b];
             scratch.shift[b].setZero();
             scratch.place[b] = ShiftPlace::surface;
+            scratch.isWall[b] = set.kindOf(b) == particles::Kind::fluid ? 0.0 : 1.0;
         }
     }
 
@@ -169,6 +183,7 @@ public:
         const Eigen::Matrix<double, Dim, 1> VbGradW = scratch.volume[b] * gradW;
         s.shift += (1.0 + 0.2 * ratio * ratio * ratio * ratio) * VbGradW;
         s.colourGradient += VbGradW;
+        s.wallGradient += scratch.isWall[b] * VbGradW;
         // L is symmetric (grad_a W_ab is along r_ab): its upper triangle only.
         for (int i = 0; i < Dim; ++i) {
             for (int j = i; j < Dim; ++j) {
@@ -194,6 +209,12 @@ public:
             const auto normal = s.colourGradient.normalized().eval();
             dr -= dr.dot(normal) * normal;
             scratch.place[a] = ShiftPlace::nearSurface;
+            // The particle moves by -dr (times a positive scale) and g_a points from it towards
+            // the walls: dr . g_a < 0 would take it into them.
+            const double intoWalls = dr.dot(s.wallGradient);
+            if (intoWalls < 0.0) {
+                dr -= intoWalls / s.wallGradient.squaredNorm() * s.wallGradient;
+            }
         }
         scratch.shift[a] = dr;
     }

@@ -153,3 +153,60 @@ TEST(SunParticleShifting, DoesNotCarryParticlesOutThroughAFreeSurface) {
     EXPECT_GE(surface, 20);             // about the top row and the bottom row
     EXPECT_LE(newTop, top + 0.02 * dx); // nothing pushed out through the surface
 }
+
+TEST(SunParticleShifting, DoesNotPushAFilmOnAWallIntoTheWall) {
+    // A film two particles thick on a vertical wall of four layers (x < 0), periodic along y,
+    // compressed (spacing 0.8 dx, its density rho0 / 0.64) and jittered: its particles by the
+    // wall are near the free surface and crowded on the side away from the wall, so their shift
+    // points at the wall; the surface's normal, to which the wall particles contribute, is nearly
+    // the wall's and tilted by the jitter. What the projection on the surface leaves must not
+    // take them towards the wall (the jet up the far wall of tutorials/wcsph/damBreakImpact2D
+    // leaked through it so). Measured: the closest particle went from 0.42 to 0.45 dx off the
+    // wall's surface in 20 shifts; without the walls' projection, to 0.23 dx.
+    constexpr int rows = 20;      // wall rows, dx apart
+    constexpr int fluidRows = 25; // fluid rows, 0.8 dx apart over the same period
+    const double spacing = 0.8 * dx;
+    particles::ParticleSet<2> set;
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    std::int64_t id = 0;
+    for (int j = 0; j < rows; ++j) {
+        for (int i = -4; i < 0; ++i) {
+            set.add(Eigen::Vector2d((i + 0.5) * dx, (j + 0.5) * dx), Eigen::Vector2d::Zero(), 1000,
+                    0, 1000 * dx * dx, particles::Kind::wall, id++);
+        }
+    }
+    for (int j = 0; j < fluidRows; ++j) {
+        for (int i = 0; i < 2; ++i) {
+            const Eigen::Vector2d x(0.5 * dx + (i + 0.1 * u(random)) * spacing,
+                                    (j + 0.5 + 0.1 * u(random)) * spacing);
+            set.add(x, Eigen::Vector2d::Zero(), 1000 / 0.64, 0, 1000 * dx * dx,
+                    particles::Kind::fluid, id++);
+        }
+    }
+    auto d = box(6, rows);
+    d.min.x() = -4 * dx;
+    d.periodic = {false, true};
+    particles::NeighbourSearch<2> search(W.supportRadius(), d);
+    const auto closest = [&] {
+        double x = 1.0;
+        for (std::size_t a = 0; a < set.size(); ++a) {
+            if (set.kindOf(a) == particles::Kind::fluid) {
+                x = std::min(x, set.position[a].x());
+            }
+        }
+        return x;
+    };
+    const double before = closest();
+    models::ShiftScratch<2> scratch;
+    long nearSurface = 0;
+    for (int k = 0; k < 20; ++k) {
+        search.findNeighbours(set.position, set.kind);
+        nearSurface = shifting.shift(set, search, W, dx, 0.1, scratch).nearSurface;
+    }
+    const double after = closest();
+    std::printf("film on a wall: %ld near-surface particles, closest to the wall %.4f -> %.4f dx\n",
+                nearSurface, before / dx, after / dx);
+    EXPECT_GE(nearSurface, fluidRows / 2); // the particles by the wall are near the surface
+    EXPECT_GE(after, before - 0.01 * dx);
+}
