@@ -35,9 +35,10 @@ struct NoShifting {
                  std::size_t) const {}
     template <int Dim>
     void finish(const Sums<Dim>&, std::size_t, ShiftScratch<Dim>&) const {}
-    template <int Dim>
-    SunParticleShifting::Result move(particles::ParticleSet<Dim>&, double, double, double,
-                                     const ShiftScratch<Dim>&) const {
+    template <int Dim, class Kernel>
+    SunParticleShifting::Result move(particles::ParticleSet<Dim>&,
+                                     const particles::NeighbourSearch<Dim>&, const Kernel&, double,
+                                     double, ShiftScratch<Dim>&) const {
         return {};
     }
 };

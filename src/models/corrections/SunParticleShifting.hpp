@@ -66,14 +66,13 @@ namespace sluice::models {
 enum class ShiftPlace : std::uint8_t { inside, nearSurface, surface };
 
 /// The arrays a shift works in: V_b = m_b / rho_b of every particle (formed once per shift, not
-/// once per pair), whether it is a wall particle, each particle's shift before its scale
+/// once per pair), each particle's shift before its scale
 /// C Ma (2h)^2 and cap (zero for walls and surface particles), and where the particle stands.
 template <int Dim>
 struct ShiftScratch {
     std::vector<Eigen::Matrix<double, Dim, 1>> shift;
     std::vector<double> volume;
     std::vector<ShiftPlace> place;
-    std::vector<double> isWall;     ///< 1 for a wall particle, 0 for a fluid one
     double inverseKernelAtDx = 1.0; ///< 1 / W(dx)
 };
 
@@ -142,14 +141,12 @@ public:
         long nearSurface = 0;
     };
 
-    /// The four sums of particle a: the shift's (without its scale), the colour gradient
-    /// sum_b V_b grad_a W_ab, its walls' part and L_a.
+    /// The three sums of particle a: the shift's (without its scale), the colour gradient
+    /// sum_b V_b grad_a W_ab and L_a.
     template <int Dim>
     struct Sums {
         Eigen::Matrix<double, Dim, 1> shift = Eigen::Matrix<double, Dim, 1>::Zero();
         Eigen::Matrix<double, Dim, 1> colourGradient = Eigen::Matrix<double, Dim, 1>::Zero();
-        Eigen::Matrix<double, Dim, 1> wallGradient =
-            Eigen::Matrix<double, Dim, 1>::Zero(); ///< g_a: the walls' part of colourGradient
         Eigen::Matrix<double, Dim, Dim> L =
             Eigen::Matrix<double, Dim, Dim>::Zero(); ///< upper triangle
     };
@@ -162,14 +159,12 @@ public:
         scratch.shift.resize(set.size());
         scratch.volume.resize(set.size());
         scratch.place.resize(set.size());
-        scratch.isWall.resize(set.size());
         scratch.inverseKernelAtDx = 1.0 / W.W(dx);
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t b = 0; b < n; ++b) {
             scratch.volume[b] = set.mass[b] / set.density[b];
             scratch.shift[b].setZero();
             scratch.place[b] = ShiftPlace::surface;
-            scratch.isWall[b] = set.kindOf(b) == particles::Kind::fluid ? 0.0 : 1.0;
         }
     }
 
@@ -183,7 +178,6 @@ public:
         const Eigen::Matrix<double, Dim, 1> VbGradW = scratch.volume[b] * gradW;
         s.shift += (1.0 + 0.2 * ratio * ratio * ratio * ratio) * VbGradW;
         s.colourGradient += VbGradW;
-        s.wallGradient += scratch.isWall[b] * VbGradW;
         // L is symmetric (grad_a W_ab is along r_ab): its upper triangle only.
         for (int i = 0; i < Dim; ++i) {
             for (int j = i; j < Dim; ++j) {
@@ -209,22 +203,54 @@ public:
             const auto normal = s.colourGradient.normalized().eval();
             dr -= dr.dot(normal) * normal;
             scratch.place[a] = ShiftPlace::nearSurface;
-            // The particle moves by -dr (times a positive scale) and g_a points from it towards
-            // the walls: dr . g_a < 0 would take it into them.
-            const double intoWalls = dr.dot(s.wallGradient);
-            if (intoWalls < 0.0) {
-                dr -= intoWalls / s.wallGradient.squaredNorm() * s.wallGradient;
-            }
         }
         scratch.shift[a] = dr;
     }
 
+    /// The near-surface particles' shifts lose their component towards the walls, along
+    /// g_a = sum_(b wall) V_b grad_a W_ab (see above): a pass over the neighbours of those
+    /// particles only, so that the pair loops carry no sum for it.
+    template <int Dim, class Kernel>
+    void keepOffWalls(const particles::ParticleSet<Dim>& set,
+                      const particles::NeighbourSearch<Dim>& search, const Kernel& W,
+                      ShiftScratch<Dim>& scratch) const {
+        using Vec = Eigen::Matrix<double, Dim, 1>;
+        const auto n = static_cast<std::ptrdiff_t>(set.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t a = 0; a < n; ++a) {
+            if (scratch.place[a] != ShiftPlace::nearSurface ||
+                set.kindOf(a) != particles::Kind::fluid) {
+                continue;
+            }
+            Vec g = Vec::Zero();
+            for (const auto b : search.neighbours(a)) {
+                if (set.kindOf(b) != particles::Kind::fluid) {
+                    // Rounded as in the pair loops' V_b grad_a W_ab.
+                    const Vec rab = search.separation(set.position[a], set.position[b]);
+                    const Vec gradW = W.F(std::sqrt(rab.squaredNorm())) * rab;
+                    g += scratch.volume[b] * gradW;
+                }
+            }
+            // The particle moves by -shift (times a positive scale) and g_a points from it
+            // towards the walls: shift . g_a < 0 would take it into them.
+            auto& dr = scratch.shift[a];
+            const double intoWalls = dr.dot(g);
+            if (intoWalls < 0.0) {
+                dr -= intoWalls / g.squaredNorm() * g;
+            }
+        }
+    }
+
     /// Moves the fluid particles by the shifts that finish() left, scaled by
     /// -min(C Ma, largestStableMach) (2h)^2 and capped at 0.1 dx; Mach number U_max / c0
-    /// (WCSPH) or U_max dt / (2h) (IISPH).
-    template <int Dim>
-    Result move(particles::ParticleSet<Dim>& set, double h, double dx, double mach,
-                const ShiftScratch<Dim>& scratch) const {
+    /// (WCSPH) or U_max dt / (2h) (IISPH). First the near-surface particles' shifts lose their
+    /// component towards the walls (keepOffWalls). `search` holds the lists of the positions the
+    /// sums were formed at.
+    template <int Dim, class Kernel>
+    Result move(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch<Dim>& search,
+                const Kernel& W, double dx, double mach, ShiftScratch<Dim>& scratch) const {
+        keepOffWalls(set, search, W, scratch);
+        const double h = W.h();
         const auto n = static_cast<std::ptrdiff_t>(set.size());
         const double factor =
             -std::min(settings_.coefficient * mach, largestStableMach) * 4.0 * h * h;
@@ -271,7 +297,7 @@ public:
             }
             finish(s, static_cast<std::size_t>(a), scratch);
         }
-        return move(set, W.h(), dx, mach, scratch);
+        return move(set, search, W, dx, mach, scratch);
     }
 
 private:

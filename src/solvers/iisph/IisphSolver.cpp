@@ -512,7 +512,7 @@ void IisphSolver<Dim, Kernel>::shiftParticles(double dt) {
     // The shifts of the sums computeNonPressureAcceleration formed at these positions.
     std::visit(
         [&](const auto& s) {
-            s.move(set_, W_.h(), dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
+            s.move(set_, search_, W_, dx_, maxSpeed * dt / (2.0 * h_), shiftScratch_);
         },
         shifting_);
     rankExchange().refresh(set_.position); // a ghost's own sums lack the neighbours beyond it

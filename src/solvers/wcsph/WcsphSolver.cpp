@@ -552,7 +552,7 @@ void WcsphSolver<Dim, Kernel>::shiftParticles() {
     // moved since).
     std::visit(
         [&](const auto& s) {
-            s.move(set_, W_.h(), dx_, maxSpeed / eos_.soundSpeed(), shiftScratch_);
+            s.move(set_, search_, W_, dx_, maxSpeed / eos_.soundSpeed(), shiftScratch_);
         },
         shifting_);
     if (parallel_) {

@@ -77,7 +77,7 @@ void expectTheSameShift(FormSums formSums) {
     models::ShiftScratch<2> scratch;
     shifting.prepare(fused, W, dx, scratch);
     formSums(fused, search, scratch);
-    const auto result = shifting.move(fused, W.h(), dx, mach, scratch);
+    const auto result = shifting.move(fused, search, W, dx, mach, scratch);
 
     std::printf("%ld surface and %ld near-surface particles of %zu; largest shift %.3e dx\n",
                 expected.surface, expected.nearSurface, own.size(), expected.largestShift / dx);
