@@ -32,4 +32,4 @@ sluice_validation_test(test_validation_damBreak3D 600 30 test_damBreak3D.cpp)
 # Water at rest with the defaults, and the lattice's stability under pressure (about 2 minutes).
 sluice_validation_test(test_validation_tankAtRest 600 110 test_tankAtRest.cpp)
 # The dam break against a wall (Buchner 2002, De Courcy et al. 2024): both solvers, about 45 s.
-sluice_validation_test(test_validation_damBreakImpact 600 46 test_damBreakImpact.cpp)
+sluice_validation_test(test_validation_damBreakImpact 600 60 test_damBreakImpact.cpp)

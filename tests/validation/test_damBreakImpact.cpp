@@ -128,9 +128,13 @@ void record(const std::string& prefix, const Figures& f) {
 }
 
 template <class Solver>
-void runAndCompare(const std::string& solverName) {
-    validation::ValidationCase c("wcsph/damBreakImpact2D", "damBreakImpact" + solverName);
+void runAndCompare(const std::string& solverName, bool shifting = false) {
+    const std::string label = solverName + (shifting ? "Shifted" : "");
+    validation::ValidationCase c("wcsph/damBreakImpact2D", "damBreakImpact" + label);
     c.set("system/sphDict", "solver", solverName);
+    if (shifting) {
+        c.set("system/sphDict", "particleShifting", "{model: sun}");
+    }
     c.generate<2>();
     std::stringstream log;
     Solver solver(c.load<2>(solverName), log);
@@ -150,13 +154,12 @@ void runAndCompare(const std::string& solverName) {
         }
         const Figures f = figures(ours);
         const Figures r = figures(reference(sensors[s].file));
-        record(solverName + "." + sensors[s].name, f);
+        record(label + "." + sensors[s].name, f);
         record(std::string("reference.") + sensors[s].name, r);
         std::printf("damBreakImpact2D %s, %s: arrival T %.3f (reference %.3f), peak %.3f (%.3f), "
                     "plateau %.3f (%.3f, %+.1f %%), oscillation %.3f (%.3f)\n",
-                    solverName.c_str(), sensors[s].name, f.arrival, r.arrival, f.peak, r.peak,
-                    f.plateau, r.plateau, 100.0 * (f.plateau / r.plateau - 1.0), f.oscillation,
-                    r.oscillation);
+                    label.c_str(), sensors[s].name, f.arrival, r.arrival, f.peak, r.peak, f.plateau,
+                    r.plateau, 100.0 * (f.plateau / r.plateau - 1.0), f.oscillation, r.oscillation);
         if (s < 4) { // De Courcy's sensors
             EXPECT_LT(std::abs(f.plateau / r.plateau - 1.0), 0.10) << sensors[s].name;
         }
@@ -175,4 +178,12 @@ TEST(DamBreakImpact, WcsphPlateausFollowDeCourcy) {
 
 TEST(DamBreakImpact, IisphPlateausFollowDeCourcy) {
     runAndCompare<iisph::IisphSolver<2, kernels::WendlandC2<2>>>("iisph");
+}
+
+// With particle shifting the jet up the far wall leaked through it at t = 0.79 s (T = 3.2) until
+// the shift of a near-surface particle lost its component towards the walls
+// (models/corrections/SunParticleShifting.hpp); measured since: plateaus within 5 % of De
+// Courcy's at his four sensors.
+TEST(DamBreakImpact, WcsphWithShiftingRunsThroughThePlateau) {
+    runAndCompare<wcsph::WcsphSolver<2, kernels::WendlandC2<2>>>("wcsph", true);
 }
