@@ -182,8 +182,8 @@ TEST(DamBreakImpact, IisphPlateausFollowDeCourcy) {
 
 // With particle shifting the jet up the far wall leaked through it at t = 0.79 s (T = 3.2) until
 // the shift of a near-surface particle lost its component towards the walls
-// (models/corrections/SunParticleShifting.hpp); measured since: plateaus within 5 % of De
-// Courcy's at his four sensors.
+// (models/corrections/SunParticleShifting.hpp); measured since: plateaus +4.7, +3.1, +4.8 and
+// +4.3 % off De Courcy's at 6, 30, 60 and 160 mm.
 TEST(DamBreakImpact, WcsphWithShiftingRunsThroughThePlateau) {
     runAndCompare<wcsph::WcsphSolver<2, kernels::WendlandC2<2>>>("wcsph", true);
 }

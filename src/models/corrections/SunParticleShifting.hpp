@@ -23,17 +23,19 @@
 // normal, and its tilt leaves a drift into the wall that nothing stops, since a shift does not
 // change WCSPH's density and so the wall's pressure does not rise (the jet of
 // tutorials/wcsph/damBreakImpact2D leaked through the far wall at t = 0.79 s; with this it runs
-// to its end). Inside the fluid the shift keeps its wall component, both ways: removed there
-// when it points into a wall, the particles drift away from the walls (the lid-driven cavity's
-// centreline error rose from 2.2 % to 27 % of U); with no shift at all near walls the fluid the
-// lid drives into a corner leaked through it. A shift is capped at 0.1 dx, and C Ma at 0.1: on a
-// jittered periodic lattice (Wendland C2, h/dx 1.3 and 2) 100 shifts made the kernel-sum spread
-// fall at C Ma 0.05 and 0.1 and grow from 0.2 (the diffusion the shift is becomes unstable; at h/dx
-// 2 the spread went from 5e-4 to 2e-2). IISPH has no sound speed: its Ma is U_max dt / (2h), the
-// step's largest displacement over the kernel's reach (0.2 at the velocity-CFL step 0.4 h / U_max,
-// so IISPH shifts at the cap whenever the CFL sets its step). C = `coefficient`, default 1: with C
-// Ma taken as U_max dt / h of our step (Courant 0.25, a quarter of that), the Taylor-Green vortex
-// at Re 100 (L/dx 50, h/dx 2) lost 21 % of its kinetic energy by t = L/U; with C = 1, +0.6 %.
+// to its end at H/dx 40, both solvers; at H/dx 80 WCSPH still leaks, in the bottom corner the
+// surge runs into at 7.5 m/s, t = 0.605 s). Inside the fluid the shift keeps its wall component,
+// both ways: removed there when it points into a wall, the particles drift away from the walls (the
+// lid-driven cavity's centreline error rose from 2.2 % to 27 % of U); with no shift at all near
+// walls the fluid the lid drives into a corner leaked through it. A shift is capped at 0.1 dx, and
+// C Ma at 0.1: on a jittered periodic lattice (Wendland C2, h/dx 1.3 and 2) 100 shifts made the
+// kernel-sum spread fall at C Ma 0.05 and 0.1 and grow from 0.2 (the diffusion the shift is becomes
+// unstable; at h/dx 2 the spread went from 5e-4 to 2e-2). IISPH has no sound speed: its Ma is U_max
+// dt / (2h), the step's largest displacement over the kernel's reach (0.2 at the velocity-CFL step
+// 0.4 h / U_max, so IISPH shifts at the cap whenever the CFL sets its step). C = `coefficient`,
+// default 1: with C Ma taken as U_max dt / h of our step (Courant 0.25, a quarter of that), the
+// Taylor-Green vortex at Re 100 (L/dx 50, h/dx 2) lost 21 % of its kinetic energy by t = L/U; with
+// C = 1, +0.6 %.
 //
 // Example specification (system/sphDict):
 //   particleShifting:
@@ -218,14 +220,14 @@ public:
         const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t a = 0; a < n; ++a) {
-            if (scratch.place[a] != ShiftPlace::nearSurface ||
-                set.kindOf(a) != particles::Kind::fluid) {
+            if (scratch.place[a] != ShiftPlace::nearSurface) { // only finish() marks it: fluid
                 continue;
             }
             Vec g = Vec::Zero();
             for (const auto b : search.neighbours(a)) {
                 if (set.kindOf(b) != particles::Kind::fluid) {
-                    // Rounded as in the pair loops' V_b grad_a W_ab.
+                    // grad_a W_ab formed as WCSPH's pair loop forms it (zero beyond the support,
+                    // so pairs of a Verlet skin add nothing).
                     const Vec rab = search.separation(set.position[a], set.position[b]);
                     const Vec gradW = W.F(std::sqrt(rab.squaredNorm())) * rab;
                     g += scratch.volume[b] * gradW;
