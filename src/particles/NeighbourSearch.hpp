@@ -121,6 +121,12 @@ public:
 
     /// Whether any direction is periodic (else separation() is r_i - r_j).
     bool anyPeriodic() const { return anyPeriodic_; }
+    /// The period along direction k and its inverse, both 0 where it does not wrap: with them
+    /// minimumImage() is separation()'s component without a branch (a component along a
+    /// direction that does not wrap stays as it is, to the bit), for pair loops that run
+    /// neighbours in vector lanes.
+    double period(int k) const { return period_[k]; }
+    double inversePeriod(int k) const { return invPeriod_[k]; }
     /// r_i - r_j, across periodic boundaries by the minimum image.
     Vec separation(const Vec& ri, const Vec& rj) const {
         Vec d = ri - rj;

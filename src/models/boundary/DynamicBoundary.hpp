@@ -47,7 +47,7 @@ public:
                 const Vec rwf = s.search.separation(set.position[w], set.position[f]);
                 const Vec gradW = W.F(rwf.norm()) * rwf;
                 rate += ContinuityEquation::pair(set.mass[f],
-                                                 Vec(set.velocity[w] - set.velocity[f]), gradW);
+                                                 (set.velocity[w] - set.velocity[f]).dot(gradW));
             }
             set.density[w] = std::max(set.density[w] + s.dt * rate, s.eos.restDensity());
             set.pressure[w] = s.eos.pressure(set.density[w]);

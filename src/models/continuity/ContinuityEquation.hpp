@@ -15,11 +15,9 @@
 namespace sluice::models {
 
 struct ContinuityEquation {
-    /// One neighbour's contribution to d rho_a / dt.
-    template <class Vec>
-    static double pair(double mb, const Vec& vab, const Vec& gradW) {
-        return mb * vab.dot(gradW);
-    }
+    /// One neighbour's contribution to d rho_a / dt, with vDotGradW = (v_a - v_b) . grad_a W_ab
+    /// (a number, so that pair loops can run neighbours in vector lanes).
+    static double pair(double mb, double vDotGradW) { return mb * vDotGradW; }
 };
 
 } // namespace sluice::models

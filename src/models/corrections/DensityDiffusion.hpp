@@ -35,12 +35,13 @@ struct DiffusionParameters {
 
 /// The term's share of fluid neighbour b in d rho_a / dt [kg/(m^3 s)]; a pair loop skips the
 /// call for NoDiffusion (if constexpr), so that model costs nothing there.
-template <class Model, class Vec>
+/// rDotGradW = r_ab . grad_a W_ab, gDotR = g . r_ab.
+template <class Model>
 double densityDiffusion(const DiffusionParameters& p, double rhoa, double rhob, double mb,
-                        const Vec& rab, double r2, const Vec& gradW, const Vec& gravity) {
-    const double d = Model::difference(rhoa, rhob, rab, gravity, p.rho0OverC02);
+                        double r2, double rDotGradW, double gDotR) {
+    const double d = Model::difference(rhoa, rhob, gDotR, p.rho0OverC02);
     // One division per pair: the pair loops wait on the divider (bench/README.md).
-    return p.scale * d * rab.dot(gradW) * mb / ((r2 + p.eta2) * rhob);
+    return p.scale * d * rDotGradW * mb / ((r2 + p.eta2) * rhob);
 }
 
 } // namespace sluice::models

@@ -24,10 +24,9 @@ namespace sluice::models {
 
 struct FourtakasDiffusion {
     static constexpr const char* name = "fourtakas";
-    template <class Vec>
-    static double difference(double rhoa, double rhob, const Vec& rab, const Vec& g,
-                             double rho0OverC02) {
-        return (rhoa - rhob) - rho0OverC02 * g.dot(rab);
+    /// The density difference that diffuses (gDotR = g . r_ab).
+    static double difference(double rhoa, double rhob, double gDotR, double rho0OverC02) {
+        return (rhoa - rhob) - rho0OverC02 * gDotR;
     }
 };
 

@@ -22,10 +22,8 @@ namespace sluice::models {
 
 struct MolteniColagrossiDiffusion {
     static constexpr const char* name = "molteniColagrossi";
-    /// The density difference that diffuses.
-    template <class Vec>
-    static double difference(double rhoa, double rhob, const Vec& /*rab*/, const Vec& /*g*/,
-                             double /*rho0OverC02*/) {
+    /// The density difference that diffuses (gDotR = g . r_ab).
+    static double difference(double rhoa, double rhob, double /*gDotR*/, double /*rho0OverC02*/) {
         return rhoa - rhob;
     }
 };

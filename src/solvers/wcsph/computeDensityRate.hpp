@@ -16,7 +16,9 @@
 #include "particles/NeighbourSearch.hpp"
 #include "particles/ParticleSet.hpp"
 
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -28,32 +30,76 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
                         const models::DiffusionParameters& p,
                         const Eigen::Matrix<double, Dim, 1>& gravity,
                         std::vector<double>& densityRate) {
-    using Vec = Eigen::Matrix<double, Dim, 1>;
+    constexpr bool diffuses = !std::is_same_v<Diffusion, models::NoDiffusion>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
+    // The neighbours of a particle run in vector lanes (omp simd), so the pair's body works on
+    // numbers (Eigen's own vector code keeps the compiler from it) and has no branch: the loop
+    // is made twice, with and without periodic directions, and the fluid-only diffusion is a
+    // select. The lanes' partial sums are added in a fixed order: the rate does not depend on
+    // the number of threads.
+    static_assert(sizeof(Eigen::Matrix<double, Dim, 1>) == Dim * sizeof(double),
+                  "the positions and velocities are read as arrays of Dim doubles");
+    const double* const x = set.position.data()->data();
+    const double* const v = set.velocity.data()->data();
+    std::array<double, Dim> g{}, period{}, inversePeriod{};
+    for (int k = 0; k < Dim; ++k) {
+        g[k] = gravity[k];
+        period[k] = search.period(k);
+        inversePeriod[k] = search.inversePeriod(k);
+    }
+    const auto loop = [&]<bool periodic>() {
 #pragma omp parallel for schedule(static)
-    for (std::ptrdiff_t a = 0; a < n; ++a) {
-        if (set.kindOf(a) != particles::Kind::fluid) {
-            densityRate[a] = 0.0;
-            continue;
-        }
-        const Vec xa = set.position[a];
-        const Vec va = set.velocity[a];
-        const double rhoa = set.density[a];
-        double rate = 0.0;
-        for (const auto b : search.neighbours(a)) {
-            const Vec rab = search.separation(xa, set.position[b]);
-            const double r2 = rab.squaredNorm();
-            const Vec gradW = W.F(std::sqrt(r2)) * rab;
-            const double mb = set.mass[b];
-            rate += models::ContinuityEquation::pair(mb, Vec(va - set.velocity[b]), gradW);
-            if constexpr (!std::is_same_v<Diffusion, models::NoDiffusion>) {
-                if (set.kindOf(b) == particles::Kind::fluid) {
-                    rate += models::densityDiffusion<Diffusion>(p, rhoa, set.density[b], mb, rab,
-                                                                r2, gradW, gravity);
+        for (std::ptrdiff_t a = 0; a < n; ++a) {
+            if (set.kindOf(a) != particles::Kind::fluid) {
+                densityRate[a] = 0.0;
+                continue;
+            }
+            std::array<double, Dim> xa{}, va{};
+            for (int k = 0; k < Dim; ++k) {
+                xa[k] = x[Dim * a + k];
+                va[k] = v[Dim * a + k];
+            }
+            const double rhoa = set.density[a];
+            const auto list = search.neighbours(a);
+            const auto* const neighbour = list.data();
+            const auto count = static_cast<std::ptrdiff_t>(list.size());
+            double rate = 0.0;
+#pragma omp simd reduction(+ : rate)
+            for (std::ptrdiff_t j = 0; j < count; ++j) {
+                const std::size_t b = neighbour[j];
+                double r[Dim]; // r_ab
+                double r2 = 0.0;
+                for (int k = 0; k < Dim; ++k) {
+                    r[k] = xa[k] - x[Dim * b + k];
+                    if constexpr (periodic) {
+                        r[k] = particles::minimumImage(r[k], period[k], inversePeriod[k]);
+                    }
+                    r2 += r[k] * r[k];
+                }
+                // One pass over the components: grad_a W_ab = F r_ab, so v_ab . grad W is
+                // F (v_ab . r_ab) and r_ab . grad W is F r^2.
+                double vDotR = 0.0, gDotR = 0.0;
+                for (int k = 0; k < Dim; ++k) {
+                    vDotR += (va[k] - v[Dim * b + k]) * r[k];
+                    gDotR += g[k] * r[k];
+                }
+                const double F = W.F(std::sqrt(r2));
+                const double mb = set.mass[b];
+                rate += models::ContinuityEquation::pair(mb, F * vDotR);
+                if constexpr (diffuses) {
+                    const double d = models::densityDiffusion<Diffusion>(p, rhoa, set.density[b],
+                                                                         mb, r2, F * r2, gDotR);
+                    rate +=
+                        set.kind[b] == static_cast<std::int32_t>(particles::Kind::fluid) ? d : 0.0;
                 }
             }
+            densityRate[a] = rate;
         }
-        densityRate[a] = rate;
+    };
+    if (search.anyPeriodic()) {
+        loop.template operator()<true>();
+    } else {
+        loop.template operator()<false>();
     }
 }
 
