@@ -2,19 +2,18 @@
 // bench/iisphDamBreak3D: the benchmark scene of ../shared/docs/benchmark-scene.md with the IISPH
 // solver (BenchScene.hpp).
 //
-//   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose] [skin]
-//                                    (defaults: 30 20 both quiet, the solver's skin)
+//   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose] [skin] [maxDensityError]
+//                    (defaults: 30 20 both quiet, the solver's skin, 0.1 %; the last in percent)
 //
 // steps may be a simulated time instead, "0.1s": the solver steps until it has simulated that
 // long (bench/compareSplishSplash compares the same stretch of flow with SPlisHSPlasH's IISPH).
 //
-// Mean density error 0.1 % (relaxation auto: at most 0.5, within the lattice's bound; 2 to 100
-// iterations), velocity-CFL time step
-// 0.3 h / max|v| capped at 5 ms, Morris viscosity (nu = 1e-6), Adami-extrapolated walls.
-// "like-for-like": cubic spline with h = dx (support 2 dx, as the peers' figures); "default":
-// Wendland C2 at h = 1.39 dx (the project's default). Threads: OMP_NUM_THREADS. No output while
-// stepping. Prints the particle-steps per second, the pressure iterations per step and the cost of
-// one iteration.
+// Mean density error 0.1 % (pressureSolver.maxDensityError; relaxation auto: at most 0.5, within
+// the lattice's bound; 2 to 100 iterations), velocity-CFL time step 0.3 h / max|v| capped at 5 ms,
+// Morris viscosity (nu = 1e-6), Adami-extrapolated walls. "like-for-like": cubic spline with h = dx
+// (support 2 dx, as the peers' figures); "default": Wendland C2 at h = 1.39 dx (the project's
+// default). Threads: OMP_NUM_THREADS. No output while stepping. Prints the particle-steps per
+// second, the pressure iterations per step and the cost of one iteration.
 
 #include "kernels/Kernels.hpp"
 #include "solvers/iisph/IisphSolver.hpp"
@@ -36,13 +35,14 @@ namespace {
 
 template <class Kernel>
 void run(const char* label, int n, int maxSteps, double endTime, const std::string& kernel,
-         double hOverDx, bool verbose, double skin) {
+         double hOverDx, bool verbose, double skin, double maxDensityError) {
     const auto t0 = Clock::now();
     auto data = bench::damBreakScene(n, kernel, hOverDx);
     if (skin >= 0.0) {
         data.sph.neighbourSearch.skin = skin;
     }
     data.sph.solver = "iisph";
+    data.sph.pressureSolver.maxDensityError = maxDensityError;
     data.sph.time.fixedDeltaT.reset();
     data.sph.time.maxDeltaT = 0.005;
     data.sph.time.courantNumber = 0.3;
@@ -54,6 +54,7 @@ void run(const char* label, int n, int maxSteps, double endTime, const std::stri
     double simulated = 0.0;
     const auto t1 = Clock::now();
     int steps = 0;
+    double compressionSum = 0.0; // verbose: over the steps after the first (what a solve left)
     for (int s = 0; s < maxSteps && simulated < endTime * (1.0 - 1e-12); ++s, ++steps) {
         const double dt = solver.stableTimeStep();
         solver.advance(dt, solver.time() + dt);
@@ -61,11 +62,17 @@ void run(const char* label, int n, int maxSteps, double endTime, const std::stri
         if (verbose) {
             const auto r = solver.report();
             std::printf("  step %d: dt %.3g s, %d iterations, solver error %.3g %%, max speed %.3g "
-                        "m/s, compression max %.2f %%\n",
+                        "m/s, compression mean %.3f %% max %.2f %%\n",
                         s + 1, dt, solver.lastSolve().iterations,
                         100.0 * solver.lastSolve().densityError, r.maxSpeed,
-                        100.0 * r.maxDensityError);
+                        100.0 * r.meanDensityError, 100.0 * r.maxDensityError);
+            compressionSum += s > 0 ? r.meanDensityError : 0.0;
         }
+    }
+    if (verbose && steps > 1) {
+        // The density of each step's start, as bench/splishsplashCompression takes SPlisHSPlasH's.
+        std::printf("  compression mean over steps 2 to %d: %.4f %%\n", steps,
+                    100.0 * compressionSum / (steps - 1));
     }
     const double wall = std::chrono::duration<double>(Clock::now() - t1).count();
     const auto after = solver.stageTimes();
@@ -114,16 +121,17 @@ int main(int argc, char** argv) {
     const std::string which = argc > 3 ? argv[3] : "both";
     const bool verbose = argc > 4 && std::string(argv[4]) == "verbose";
     const double skin = argc > 5 ? std::atof(argv[5]) : -1.0; // < 0: the solver's default
+    const double maxDensityError = argc > 6 ? 0.01 * std::atof(argv[6]) : 0.001;
     if (!bench::knownSetting("iisphDamBreak3D", which)) {
         return 1;
     }
     if (which == "both" || which == "likeForLike") {
         run<kernels::CubicSpline<3>>("like-for-like", n, steps, endTime, "cubicSpline", 1.0,
-                                     verbose, skin);
+                                     verbose, skin, maxDensityError);
     }
     if (which == "both" || which == "default") {
-        run<kernels::WendlandC2<3>>("default", n, steps, endTime, "wendlandC2", 1.39, verbose,
-                                    skin);
+        run<kernels::WendlandC2<3>>("default", n, steps, endTime, "wendlandC2", 1.39, verbose, skin,
+                                    maxDensityError);
     }
     return 0;
 }
