@@ -14,6 +14,7 @@
 #include "models/continuity/ContinuityEquation.hpp"
 #include "models/corrections/DensityDiffusion.hpp"
 #include "particles/NeighbourSearch.hpp"
+#include "particles/PairLanes.hpp"
 #include "particles/ParticleSet.hpp"
 
 #include <array>
@@ -32,31 +33,26 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
                         std::vector<double>& densityRate) {
     constexpr bool diffuses = !std::is_same_v<Diffusion, models::NoDiffusion>;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
-    // The neighbours of a particle run in vector lanes (omp simd), so the pair's body works on
-    // numbers (Eigen's own vector code keeps the compiler from it) and has no branch: the loop
-    // is made twice, with and without periodic directions, and the fluid-only diffusion is a
-    // select. The lanes' partial sums are added in a fixed order: the rate does not depend on
-    // the number of threads.
-    static_assert(sizeof(Eigen::Matrix<double, Dim, 1>) == Dim * sizeof(double),
-                  "the positions and velocities are read as arrays of Dim doubles");
-    const double* const x = set.position.data()->data();
-    const double* const v = set.velocity.data()->data();
-    std::array<double, Dim> g{}, period{}, inversePeriod{};
+    // The neighbours of a particle run in vector lanes (omp simd, particles/PairLanes.hpp): the
+    // pair's body works on numbers and has no branch (the fluid-only diffusion is a select). The
+    // lanes' partial sums are added in a fixed order: the rate does not depend on the number of
+    // threads.
+    const particles::PairLanes<Dim> positions(set.position, search);
+    const double* const v = set.velocity.data()->data(); // Dim doubles each, as the positions
+    std::array<double, Dim> g{};
     for (int k = 0; k < Dim; ++k) {
         g[k] = gravity[k];
-        period[k] = search.period(k);
-        inversePeriod[k] = search.inversePeriod(k);
     }
-    const auto loop = [&]<bool periodic>() {
+    particles::withPeriodicity(search, [&](auto periodic) {
 #pragma omp parallel for schedule(static)
         for (std::ptrdiff_t a = 0; a < n; ++a) {
             if (set.kindOf(a) != particles::Kind::fluid) {
                 densityRate[a] = 0.0;
                 continue;
             }
-            std::array<double, Dim> xa{}, va{};
+            const auto xa = positions.at(a);
+            std::array<double, Dim> va{};
             for (int k = 0; k < Dim; ++k) {
-                xa[k] = x[Dim * a + k];
                 va[k] = v[Dim * a + k];
             }
             const double rhoa = set.density[a];
@@ -68,14 +64,8 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
             for (std::ptrdiff_t j = 0; j < count; ++j) {
                 const std::size_t b = neighbour[j];
                 double r[Dim]; // r_ab
-                double r2 = 0.0;
-                for (int k = 0; k < Dim; ++k) {
-                    r[k] = xa[k] - x[Dim * b + k];
-                    if constexpr (periodic) {
-                        r[k] = particles::minimumImage(r[k], period[k], inversePeriod[k]);
-                    }
-                    r2 += r[k] * r[k];
-                }
+                const double r2 =
+                    positions.template separation<decltype(periodic)::value>(xa, b, r);
                 // One pass over the components: grad_a W_ab = F r_ab, so v_ab . grad W is
                 // F (v_ab . r_ab) and r_ab . grad W is F r^2.
                 double vDotR = 0.0, gDotR = 0.0;
@@ -95,12 +85,7 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
             }
             densityRate[a] = rate;
         }
-    };
-    if (search.anyPeriodic()) {
-        loop.template operator()<true>();
-    } else {
-        loop.template operator()<false>();
-    }
+    });
 }
 
 } // namespace sluice::wcsph
