@@ -17,6 +17,17 @@
 
 namespace sluice::particles {
 
+/// The Dim components of entry a of an array of Dim-double vectors (positions, velocities), to
+/// hold in registers over a particle's list.
+template <int Dim>
+std::array<double, Dim> laneComponents(const double* x, std::size_t a) {
+    std::array<double, Dim> xa{};
+    for (int k = 0; k < Dim; ++k) {
+        xa[k] = x[Dim * a + k];
+    }
+    return xa;
+}
+
 template <int Dim>
 class PairLanes {
 public:
@@ -32,13 +43,7 @@ public:
     }
 
     /// Particle a's position, to hold in registers over its list.
-    std::array<double, Dim> at(std::size_t a) const {
-        std::array<double, Dim> xa{};
-        for (int k = 0; k < Dim; ++k) {
-            xa[k] = x_[Dim * a + k];
-        }
-        return xa;
-    }
+    std::array<double, Dim> at(std::size_t a) const { return laneComponents<Dim>(x_, a); }
 
     /// r = x_a - x_b (its minimum image where periodic), returning r^2.
     template <bool periodic>

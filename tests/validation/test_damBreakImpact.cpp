@@ -183,7 +183,8 @@ TEST(DamBreakImpact, IisphPlateausFollowDeCourcy) {
 // With particle shifting the jet up the far wall leaked through it at t = 0.79 s (T = 3.2) until
 // the shift of a near-surface particle lost its component towards the walls
 // (models/corrections/SunParticleShifting.hpp); measured since: plateaus +4.7, +3.1, +4.8 and
-// +4.3 % off De Courcy's at 6, 30, 60 and 160 mm.
+// +4.3 % off De Courcy's at 6, 30, 60 and 160 mm, and +6.0, +1.9, +4.1 and +3.6 % after the
+// density loop's change of rounding (a3b5d94): the flow after the impact is chaotic.
 TEST(DamBreakImpact, WcsphWithShiftingRunsThroughThePlateau) {
     runAndCompare<wcsph::WcsphSolver<2, kernels::WendlandC2<2>>>("wcsph", true);
 }

@@ -19,7 +19,6 @@
 
 #include <array>
 #include <cmath>
-#include <cstdint>
 #include <type_traits>
 #include <vector>
 
@@ -51,10 +50,7 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
                 continue;
             }
             const auto xa = positions.at(a);
-            std::array<double, Dim> va{};
-            for (int k = 0; k < Dim; ++k) {
-                va[k] = v[Dim * a + k];
-            }
+            const auto va = particles::laneComponents<Dim>(v, a);
             const double rhoa = set.density[a];
             const auto list = search.neighbours(a);
             const auto* const neighbour = list.data();
@@ -79,8 +75,7 @@ void computeDensityRate(const particles::ParticleSet<Dim>& set,
                 if constexpr (diffuses) {
                     const double d = models::densityDiffusion<Diffusion>(p, rhoa, set.density[b],
                                                                          mb, r2, F * r2, gDotR);
-                    rate +=
-                        set.kind[b] == static_cast<std::int32_t>(particles::Kind::fluid) ? d : 0.0;
+                    rate += set.kindOf(b) == particles::Kind::fluid ? d : 0.0;
                 }
             }
             densityRate[a] = rate;
