@@ -4,6 +4,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -497,6 +498,8 @@ void NeighbourSearch<Dim>::fillLists(const std::vector<Vec>& positions,
         blocks_[t].base = blocks_[t - 1].base + blocks_[t - 1].count;
     }
     ++listings_;
+    static std::atomic<std::uint64_t> lastListingId{0};
+    listingId_ = ++lastListingId;
     listedCount_ = n;
     if (skin_ > 0.0) {
         // Where the particles that can move are (all, or all but the fixed walls), in single

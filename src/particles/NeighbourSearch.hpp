@@ -104,6 +104,9 @@ public:
     void forgetLists() { listedCount_ = 0; }
     /// How many times the lists were made.
     long listings() const { return listings_; }
+    /// Names the lists now held, unique over the process's searches and listings (0: none yet):
+    /// a cache of what the lists hold keeps it to know when to form itself again.
+    std::uint64_t listingId() const { return listingId_; }
 
     /// Neighbours j of particle i (j != i, distance < radius + skin), after findNeighbours();
     /// valid until the next findNeighbours().
@@ -204,6 +207,7 @@ private:
     std::vector<Index> moving_;   ///< the particles that can move: all but kind 1 (fixed walls)
     std::size_t listedCount_ = 0; ///< how many particles were listed
     long listings_ = 0;
+    std::uint64_t listingId_ = 0;
     std::array<bool, Dim> periodic_{};
     bool anyPeriodic_ = false;
     Vec period_ = Vec::Zero();

@@ -14,9 +14,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace sluice::solvers {
 
@@ -128,6 +130,35 @@ public:
     /// The wall fraction above which a fluid particle has leaked.
     double limit() const { return limit_; }
 
+    /// Marks the fluid particles that have a wall particle in their neighbour list, the only
+    /// ones whose wall fraction can be above zero; once for each listing of `search` (with a
+    /// Verlet skin the lists last several steps), so that the check after a step walks only the
+    /// lists that reach a wall. A cache of what the lists hold, hence const.
+    void markNearWalls(const particles::ParticleSet<Dim>& set,
+                       const particles::NeighbourSearch<Dim>& search) const {
+        if (search.listingId() == markedListing_ && set.size() == nearWall_.size()) {
+            return;
+        }
+        nearWall_.assign(set.size(), 0);
+        const auto n = static_cast<std::ptrdiff_t>(set.size());
+#pragma omp parallel for schedule(static)
+        for (std::ptrdiff_t a = 0; a < n; ++a) {
+            if (set.kindOf(a) != particles::Kind::fluid) {
+                continue;
+            }
+            const auto list = search.neighbours(a);
+            nearWall_[a] = std::any_of(list.begin(), list.end(), [&](auto b) {
+                return set.kindOf(b) != particles::Kind::fluid;
+            });
+        }
+        markedListing_ = search.listingId();
+    }
+
+    /// Whether fluid particle a may have wall neighbours (markNearWalls), so a wall fraction.
+    bool nearWall(std::size_t a) const {
+        return a >= nearWall_.size() || nearWall_[a] != 0;
+    }
+
     /// The wall fraction of fluid particle a, from the neighbour lists of `search`.
     double wallFraction(const particles::ParticleSet<Dim>& set,
                         const particles::NeighbourSearch<Dim>& search, std::size_t a) const {
@@ -145,6 +176,8 @@ private:
     double volume_;
     double lattice_ = 1.0;
     double limit_ = 1.0;
+    mutable std::vector<std::uint8_t> nearWall_;
+    mutable std::uint64_t markedListing_ = 0; ///< NeighbourSearch::listingId() of nearWall_
 };
 
 /// What is wrong with fluid particle i, or nothing.
@@ -164,6 +197,9 @@ std::optional<std::string> whatIsWrong(const particles::ParticleSet<Dim>& set, d
     if (error > 1.0) {
         return "density error " + core::formatNumber(100.0 * error) + " %";
     }
+    if (!leaks.nearWall(i)) {
+        return std::nullopt;
+    }
     if (const double f = leaks.wallFraction(set, search, i); f > leaks.limit()) {
         return "it is inside a wall (wall fraction " + core::formatNumber(f) + ", over " +
                core::formatNumber(leaks.limit()) +
@@ -177,6 +213,7 @@ template <int Dim, class Kernel>
 std::optional<std::string> diagnoseFluid(const particles::ParticleSet<Dim>& set, double rho0,
                                          const WallLeaks<Dim, Kernel>& leaks,
                                          const particles::NeighbourSearch<Dim>& search) {
+    leaks.markNearWalls(set, search);
     std::size_t bad = 0;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
 #pragma omp parallel for schedule(static) reduction(+ : bad)

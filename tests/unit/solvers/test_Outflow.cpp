@@ -195,6 +195,28 @@ TEST(WallLeaks, TheWallFractionIsAHalfOnTheSurfaceAndGrowsIntoTheWall) {
     EXPECT_NEAR(limit, 0.932, 0.001); // Wendland C2 at h / dx 1.3, in 2D
 }
 
+// diagnoseFluid keeps which fluid particles have a wall in their lists from one listing to the
+// next: a particle that was far from the wall at one listing and inside it at the next is
+// found, by the same leaks object and the same search.
+TEST(WallLeaks, TheParticlesNearAWallAreMarkedAgainAtEachListing) {
+    const double dx = 0.01;
+    const kernels::WendlandC2<2> W(1.3 * dx);
+    const solvers::WallLeaks<2, kernels::WendlandC2<2>> leaks(W, dx);
+    auto set = wallWithProbe(dx, 4, Vec2(0.3 * dx, 10.0 * dx));
+    particles::NeighbourSearch<2> search(W.supportRadius());
+    search.findNeighbours(set.position, set.kind);
+    EXPECT_FALSE(solvers::diagnoseFluid(set, 1000.0, leaks, search));
+    EXPECT_FALSE(leaks.nearWall(0)); // no wall in its list
+    set.position[0] = Vec2(0.3 * dx, -1.5 * dx);
+    search.findNeighbours(set.position, set.kind);
+    const auto bad = solvers::diagnoseFluid(set, 1000.0, leaks, search);
+    ASSERT_TRUE(bad);
+    EXPECT_NE(bad->find("particle id 0 at (0.003, -0.015) m: it is inside a wall"),
+              std::string::npos)
+        << *bad;
+    EXPECT_TRUE(leaks.nearWall(0));
+}
+
 TEST(WallLeaks, AParticleInsideAWallIsABlowUpAndOneRestingOnItIsNot) {
     const double dx = 0.01;
     const kernels::WendlandC2<2> W(1.3 * dx);
