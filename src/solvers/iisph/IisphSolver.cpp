@@ -47,6 +47,7 @@ IisphSolver<Dim, Kernel>::IisphSolver(solvers::CaseData<Dim> data, std::ostream&
     , fixedDeltaT_(data.sph.time.fixedDeltaT)
     , time_(data.start.time)
     , regions_(data.start.extras.regions) {
+    initialSolve_ = !data.restarted;
     set_.shrinkToFit(); // a set made by add() holds up to twice its size
     const auto& sph = data.sph;
     refuseCombinations(sph);
@@ -466,8 +467,13 @@ void IisphSolver<Dim, Kernel>::pressureSolve(double dt) {
         iterationsTotal_ += lastSolve_.iterations;
         return;
     }
+    auto settings = pressureSettings_;
+    if (initialSolve_) {
+        settings.maxDensityError *= iisph::initialSolveTolerance;
+        initialSolve_ = false;
+    }
     lastSolve_ = iisph::pressureSolve(set_, search_, pairKernels_, walls_, dt, sigma_, rho0_,
-                                      fluidCount_, pressureSettings_, fields_, rankExchange());
+                                      fluidCount_, settings, fields_, rankExchange());
     if (lastSolve_.relaxation < pressureSettings_.relaxation) {
         *log_ << "Warning: t = " << core::formatNumber(time_)
               << " s: the pressure solve diverged with relaxation "

@@ -154,6 +154,9 @@ private:
     /// auto relaxation: this fraction of jacobiBound_ (the highest mode damped by 0.7 a sweep)
     static constexpr double jacobiMargin = 0.85;
     PressureSolveResult lastSolve_;
+    /// The next solve is the run's first from the case's initial state (not a restart): it
+    /// stops at a tenth of maxDensityError (pressureSolve.hpp, "The first solve").
+    bool initialSolve_ = true;
     std::optional<PressureProjection<Dim>> projection_; ///< pressureSolver.freeSurface: false
     models::ViscosityModel viscosity_;                  ///< viscosity.model with its own keys
     Vec gravity_;

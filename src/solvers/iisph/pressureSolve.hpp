@@ -46,6 +46,12 @@
 // the error grows to twice the smallest of the solve, omega is halved for the rest of it, and
 // the solver starts the next solves from the reduced value (it says so in its log).
 //
+// The first solve of a run from the case's initial state (not a restart) stops at a tenth of
+// maxDensityError (initialSolveTolerance): its first iterate is the case's initial pressure,
+// which where the case releases the fluid is far from the step's, and the looser stop left it
+// (a dam break's front 4.49 % off Martin & Moyce at a/dx 100 in two sweeps, 3.78 % from a
+// first solve to 1e-4; doc/theory.md §10.3, "The first solve").
+//
 // Example specification (system/sphDict):
 //   pressureSolver:
 //     relaxation: auto
@@ -63,6 +69,9 @@
 #include <cmath>
 
 namespace sluice::iisph {
+
+/// The first solve's maxDensityError over the others' (see above).
+inline constexpr double initialSolveTolerance = 0.1;
 
 struct PressureSolveSettings {
     double relaxation = 0.5;
