@@ -23,11 +23,12 @@
 // normal, and its tilt leaves a drift into the wall that nothing stops, since a shift does not
 // change WCSPH's density and so the wall's pressure does not rise (the jet of
 // tutorials/wcsph/damBreakImpact2D leaked through the far wall at t = 0.79 s; with this it runs
-// to its end at H/dx 40, both solvers; at H/dx 80 WCSPH still leaks, in the bottom corner the
-// surge runs into at 7.5 m/s, t = 0.605 s). Inside the fluid the shift keeps its wall component,
-// both ways: removed there when it points into a wall, the particles drift away from the walls (the
-// lid-driven cavity's centreline error rose from 2.2 % to 27 % of U); with no shift at all near
-// walls the fluid the lid drives into a corner leaked through it. A shift is capped at 0.1 dx, and
+// to its end at H/dx 40, both solvers; at H/dx 80 WCSPH leaked in the bottom corner the surge
+// runs into at 7.5 m/s, t = 0.605 s, until a change of rounding alone let it run to its end).
+// Inside the fluid the shift keeps its wall component, both ways: removed there when it points
+// into a wall, the particles drift away from the walls (the lid-driven cavity's centreline error
+// rose from 2.2 % to 27 % of U); with no shift at all near walls the fluid the lid drives into a
+// corner leaked through it. A shift is capped at 0.1 dx, and
 // C Ma at 0.1: on a jittered periodic lattice (Wendland C2, h/dx 1.3 and 2) 100 shifts made the
 // kernel-sum spread fall at C Ma 0.05 and 0.1 and grow from 0.2 (the diffusion the shift is becomes
 // unstable; at h/dx 2 the spread went from 5e-4 to 2e-2). IISPH has no sound speed: its Ma is U_max
