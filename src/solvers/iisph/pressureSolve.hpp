@@ -47,10 +47,11 @@
 // the solver starts the next solves from the reduced value (it says so in its log).
 //
 // The first solve of a run from the case's initial state (not a restart) stops at a tenth of
-// maxDensityError (initialSolveTolerance): its first iterate is the case's initial pressure,
-// which where the case releases the fluid is far from the step's, and the looser stop left it
-// (a dam break's front 4.49 % off Martin & Moyce at a/dx 100 in two sweeps, 3.78 % from a
-// first solve to 1e-4; doc/theory.md §10.3, "The first solve").
+// maxDensityError (initialSolveTolerance). Its first iterate is the case's initial pressure,
+// which is far from the step's where the case releases the fluid, yet leaves a density error
+// below the usual target, so the usual stop kept it: a dam break's front was 4.49 % off Martin
+// & Moyce at a/dx 100 after two sweeps, 3.78 % with the first solve to 1e-4 (doc/theory.md
+// §10.3, "The first solve").
 //
 // Example specification (system/sphDict):
 //   pressureSolver:
