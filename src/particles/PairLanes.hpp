@@ -28,56 +28,6 @@ std::array<double, Dim> laneComponents(const double* x, std::size_t a) {
     return xa;
 }
 
-/// A vector of Dim plain doubles for the body of a pair loop in vector lanes: the models' pair
-/// terms, templates on their vector type, take it where Eigen's own SSE code would keep the
-/// compiler from vectorising the loop over the neighbours. It has the operations those terms
-/// use, each component formed as Eigen forms it (dot products summed from the first component).
-template <int Dim>
-struct LaneVector {
-    double c[Dim];
-
-    static LaneVector Zero() {
-        LaneVector z;
-        for (int k = 0; k < Dim; ++k) {
-            z.c[k] = 0.0;
-        }
-        return z;
-    }
-    double operator[](int k) const { return c[k]; }
-    double operator()(int k) const { return c[k]; }
-    double dot(const LaneVector& o) const {
-        double s = c[0] * o.c[0];
-        for (int k = 1; k < Dim; ++k) {
-            s += c[k] * o.c[k];
-        }
-        return s;
-    }
-    friend LaneVector operator-(const LaneVector& x, const LaneVector& y) {
-        LaneVector d;
-        for (int k = 0; k < Dim; ++k) {
-            d.c[k] = x.c[k] - y.c[k];
-        }
-        return d;
-    }
-    friend LaneVector operator*(double s, const LaneVector& x) {
-        LaneVector p;
-        for (int k = 0; k < Dim; ++k) {
-            p.c[k] = s * x.c[k];
-        }
-        return p;
-    }
-};
-
-/// Entry a of an array of Dim-double vectors as a LaneVector.
-template <int Dim>
-LaneVector<Dim> laneVector(const double* x, std::size_t a) {
-    LaneVector<Dim> y;
-    for (int k = 0; k < Dim; ++k) {
-        y.c[k] = x[Dim * a + k];
-    }
-    return y;
-}
-
 template <int Dim>
 class PairLanes {
 public:
@@ -94,12 +44,6 @@ public:
 
     /// Particle a's position, to hold in registers over its list.
     std::array<double, Dim> at(std::size_t a) const { return laneComponents<Dim>(x_, a); }
-
-    /// r_ab as a LaneVector, and r^2.
-    template <bool periodic>
-    double separation(const std::array<double, Dim>& xa, std::size_t b, LaneVector<Dim>& r) const {
-        return separation<periodic>(xa, b, r.c);
-    }
 
     /// r = x_a - x_b (its minimum image where periodic), returning r^2.
     template <bool periodic>

@@ -4,9 +4,8 @@
 // `particleShifting:`, and a solver holds the one chosen as a ShiftingModel. Adding a model is
 // its file plus one entry in ShiftingCatalogue. A model has: name; keys(); fromDict();
 // coefficient(); and the pieces that let a solver's pair loop at the step's positions form its
-// sums: sumCount<Dim> numbers (Sums<Dim>), prepare(), addPair(), finish(), then move()
-// (SunParticleShifting::shift runs them in a pair loop of its own, which the tests compare the
-// solvers' loops with).
+// sums: Sums<Dim>, prepare(), addPair(), finish(), then move() (SunParticleShifting::shift runs
+// them in a pair loop of its own, which the tests compare the solvers' loops with).
 //
 // Example specification (system/sphDict):
 //   particleShifting:
@@ -15,7 +14,6 @@
 #include "core/Catalogue.hpp"
 #include "models/corrections/SunParticleShifting.hpp"
 
-#include <array>
 #include <variant>
 
 namespace sluice::models {
@@ -27,17 +25,16 @@ struct NoShifting {
     static NoShifting fromDict(const core::Dictionary&) { return {}; }
     double coefficient() const { return 0.0; }
     template <int Dim>
-    static constexpr int sumCount = 0;
-    template <int Dim>
-    using Sums = std::array<double, 0>;
+    struct Sums {};
     template <int Dim, class Kernel>
     void prepare(const particles::ParticleSet<Dim>&, const Kernel&, double,
                  ShiftScratch<Dim>&) const {}
-    template <int Dim, class Kernel, class Vec>
-    void addPair(double*, const Kernel&, const Vec&, double, const Vec&, const ShiftScratch<Dim>&,
+    template <int Dim, class Kernel>
+    void addPair(Sums<Dim>&, const Kernel&, const Eigen::Matrix<double, Dim, 1>&, double,
+                 const Eigen::Matrix<double, Dim, 1>&, const ShiftScratch<Dim>&,
                  std::size_t) const {}
     template <int Dim>
-    void finish(const double*, std::size_t, ShiftScratch<Dim>&) const {}
+    void finish(const Sums<Dim>&, std::size_t, ShiftScratch<Dim>&) const {}
     template <int Dim, class Kernel>
     SunParticleShifting::Result move(particles::ParticleSet<Dim>&,
                                      const particles::NeighbourSearch<Dim>&, const Kernel&, double,

@@ -57,7 +57,6 @@
 #include <Eigen/Eigenvalues>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <cstdint>
 #include <string>
@@ -145,14 +144,15 @@ public:
         long nearSurface = 0;
     };
 
-    /// The three sums of particle a in plain numbers, so that a pair loop in vector lanes can
-    /// sum them (`reduction(+ : sums[:sumCount<Dim>])`): the shift's (without its scale, Dim
-    /// numbers), the colour gradient sum_b V_b grad_a W_ab (Dim) and L_a's upper triangle row
-    /// by row (L is symmetric, since grad_a W_ab is along r_ab).
+    /// The three sums of particle a: the shift's (without its scale), the colour gradient
+    /// sum_b V_b grad_a W_ab and L_a.
     template <int Dim>
-    static constexpr int sumCount = 2 * Dim + Dim*(Dim + 1) / 2;
-    template <int Dim>
-    using Sums = std::array<double, sumCount<Dim>>;
+    struct Sums {
+        Eigen::Matrix<double, Dim, 1> shift = Eigen::Matrix<double, Dim, 1>::Zero();
+        Eigen::Matrix<double, Dim, 1> colourGradient = Eigen::Matrix<double, Dim, 1>::Zero();
+        Eigen::Matrix<double, Dim, Dim> L =
+            Eigen::Matrix<double, Dim, Dim>::Zero(); ///< upper triangle
+    };
 
     /// V_b of every particle and W(dx), before the pair sums; the shifts start at zero.
     template <int Dim, class Kernel>
@@ -171,22 +171,20 @@ public:
         }
     }
 
-    /// Neighbour b's terms in particle a's sums s (sumCount<Dim> numbers, zero at the start),
-    /// from r_ab = x_a - x_b, its length r and grad_a W_ab (what a pair loop of the solver has
-    /// formed already), as Eigen vectors or particles::LaneVector.
-    template <int Dim, class Kernel, class Vec>
-    void addPair(double* s, const Kernel& W, const Vec& rab, double r, const Vec& gradW,
-                 const ShiftScratch<Dim>& scratch, std::size_t b) const {
+    /// Neighbour b's terms in particle a's sums, from r_ab = x_a - x_b, its length r and
+    /// grad_a W_ab (what a pair loop of the solver has formed already).
+    template <int Dim, class Kernel>
+    void addPair(Sums<Dim>& s, const Kernel& W, const Eigen::Matrix<double, Dim, 1>& rab, double r,
+                 const Eigen::Matrix<double, Dim, 1>& gradW, const ShiftScratch<Dim>& scratch,
+                 std::size_t b) const {
         const double ratio = W.W(r) * scratch.inverseKernelAtDx;
-        const double weight = 1.0 + 0.2 * ratio * ratio * ratio * ratio;
-        const double Vb = scratch.volume[b];
-        int l = 2 * Dim;
+        const Eigen::Matrix<double, Dim, 1> VbGradW = scratch.volume[b] * gradW;
+        s.shift += (1.0 + 0.2 * ratio * ratio * ratio * ratio) * VbGradW;
+        s.colourGradient += VbGradW;
+        // L is symmetric (grad_a W_ab is along r_ab): its upper triangle only.
         for (int i = 0; i < Dim; ++i) {
-            const double VbGradW = Vb * gradW[i];
-            s[i] += weight * VbGradW;
-            s[Dim + i] += VbGradW;
             for (int j = i; j < Dim; ++j) {
-                s[l++] -= VbGradW * rab[j];
+                s.L(i, j) -= VbGradW(i) * rab(j);
             }
         }
     }
@@ -194,26 +192,18 @@ public:
     /// Fluid particle a's shift before its scale, from its sums: none on the surface, the
     /// component along the surface near it.
     template <int Dim>
-    void finish(const double* s, std::size_t a, ShiftScratch<Dim>& scratch) const {
-        using Vec = Eigen::Matrix<double, Dim, 1>;
-        Eigen::Matrix<double, Dim, Dim> L;
-        for (int i = 0, l = 2 * Dim; i < Dim; ++i) {
-            for (int j = i; j < Dim; ++j) {
-                L(i, j) = L(j, i) = s[l++];
-            }
-        }
-        const double lambda = smallestEigenvalue<Dim>(L);
+    void finish(const Sums<Dim>& s, std::size_t a, ShiftScratch<Dim>& scratch) const {
+        const double lambda = smallestEigenvalue<Dim>(s.L.template selfadjointView<Eigen::Upper>());
         if (lambda < settings_.surfaceThreshold) {
             scratch.shift[a].setZero();
             scratch.place[a] = ShiftPlace::surface;
             return;
         }
-        Vec dr = Eigen::Map<const Vec>(s);
-        const Eigen::Map<const Vec> colourGradient(s + Dim);
+        auto dr = s.shift;
         scratch.place[a] = ShiftPlace::inside;
-        if (lambda < settings_.nearSurfaceThreshold && colourGradient.norm() > 0.0) {
+        if (lambda < settings_.nearSurfaceThreshold && s.colourGradient.norm() > 0.0) {
             // grad C points into the fluid; remove the shift's component along it.
-            const auto normal = colourGradient.normalized().eval();
+            const auto normal = s.colourGradient.normalized().eval();
             dr -= dr.dot(normal) * normal;
             scratch.place[a] = ShiftPlace::nearSurface;
         }
@@ -302,14 +292,13 @@ public:
             if (set.kindOf(a) != particles::Kind::fluid) {
                 continue;
             }
-            Sums<Dim> s{};
+            Sums<Dim> s;
             for (const auto b : search.neighbours(a)) {
                 const Vec rab = search.separation(set.position[a], set.position[b]);
                 const double r = rab.norm();
-                addPair(s.data(), W, rab, r, (W.F(r) * rab).eval(), scratch,
-                        static_cast<std::size_t>(b));
+                addPair(s, W, rab, r, (W.F(r) * rab).eval(), scratch, static_cast<std::size_t>(b));
             }
-            finish<Dim>(s.data(), static_cast<std::size_t>(a), scratch);
+            finish(s, static_cast<std::size_t>(a), scratch);
         }
         return move(set, search, W, dx, mach, scratch);
     }

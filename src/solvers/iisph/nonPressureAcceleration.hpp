@@ -62,7 +62,7 @@ void nonPressureAcceleration(
         const auto gradients = k.gradients(i);
         const double rhoi = set.density[i];
         Vec a = gravity;
-        typename Shifting::template Sums<Dim> shiftSums{};
+        typename Shifting::template Sums<Dim> shiftSums;
         auto row = implicitRows.begin(static_cast<std::size_t>(i));
         for (std::size_t j = 0; j < list.size(); ++j) {
             const auto b = list[j];
@@ -71,12 +71,12 @@ void nonPressureAcceleration(
             const Vec gradW = gradients[j];
             a += viscosity.pair(set.mass[b], rhoi, set.density[b], rib, r2,
                                 Vec(set.velocity[i] - viscousVelocity[b]), gradW);
-            shifting.addPair(shiftSums.data(), W, rib, std::sqrt(r2), gradW, shiftScratch,
+            shifting.addPair(shiftSums, W, rib, std::sqrt(r2), gradW, shiftScratch,
                              static_cast<std::size_t>(b));
             implicitRows.addPair(row, rhoi, rib, r2, gradients.F(j), static_cast<std::size_t>(b));
         }
         acceleration[i] = a;
-        shifting.template finish<Dim>(shiftSums.data(), static_cast<std::size_t>(i), shiftScratch);
+        shifting.finish(shiftSums, static_cast<std::size_t>(i), shiftScratch);
         implicitRows.finish(row, static_cast<std::size_t>(i));
     }
     ranks.refresh(acceleration);

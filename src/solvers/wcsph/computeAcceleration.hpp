@@ -15,13 +15,11 @@
 #include "models/pressure/MonaghanTensileCorrection.hpp"
 #include "models/pressure/SymmetricPressureGradient.hpp"
 #include "particles/NeighbourSearch.hpp"
-#include "particles/PairLanes.hpp"
 #include "particles/ParticleSet.hpp"
 #include "solvers/common/ImplicitViscosity.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <type_traits>
 #include <vector>
 
 namespace sluice::wcsph {
@@ -65,43 +63,35 @@ inline PairGeometry<Dim> pairGeometry(const particles::NeighbourSearch<Dim>& sea
 }
 
 /// The two parts of neighbour b's term in dv_a/dt, and its viscous rate.
-template <class Vec>
+template <int Dim>
 struct PairTerms {
-    Vec pressure; ///< Eq. 3-13 with the tensile term [m/s^2]
-    Vec viscous;  ///< the viscosity model's pair term [m/s^2]
-    double rate;  ///< |v_ab . r_ab| / (r_ab^2 + eta^2) [1/s]
+    Eigen::Matrix<double, Dim, 1> pressure; ///< Eq. 3-13 with the tensile term [m/s^2]
+    Eigen::Matrix<double, Dim, 1> viscous;  ///< the viscosity model's pair term [m/s^2]
+    double rate;                            ///< |v_ab . r_ab| / (r_ab^2 + eta^2) [1/s]
 };
 
-/// Neighbour b's term in dv_a/dt, for fluid particle a with density rhoa and P_a / rho_a^2 = pa,
-/// from the pair's r_ab, r^2, grad_a W_ab, v_ab (viscous velocities) and tensile term
-/// R_ab f_ab^n. Vec is an Eigen vector, or particles::LaneVector in a loop in vector lanes.
-template <int Dim, class Viscosity, class Vec>
-inline PairTerms<Vec> pairTerms(const AccelerationInputs<Dim>& in, const Viscosity& viscosity,
-                                const Vec& rab, double r2, const Vec& gradW, const Vec& vab,
-                                double rhoa, double pa, double tension, std::size_t b) {
-    const double mb = in.set.mass[b];
-    return {in.pressureGradient.pair(mb, pa, in.pOverRho2[b], tension, gradW),
-            viscosity.pair(mb, rhoa, in.set.density[b], rab, r2, vab, gradW),
-            std::abs(vab.dot(rab)) / (r2 + in.eta2)};
-}
-
-/// The same at the pair's geometry g, for fluid particle a with viscous velocity va and R_a = Ra.
+/// Neighbour b's term in dv_a/dt, for fluid particle a with viscous velocity va, density rhoa,
+/// P_a / rho_a^2 = pa and R_a = Ra, at the pair's geometry g.
 template <int Dim, class Kernel, class Viscosity>
-inline PairTerms<Eigen::Matrix<double, Dim, 1>>
-pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& viscosity,
-          const models::MonaghanTensileCorrection& tensile, bool withTensile,
-          const PairGeometry<Dim>& g, const Eigen::Matrix<double, Dim, 1>& va, double rhoa,
-          double pa, double Ra, std::size_t b) {
+inline PairTerms<Dim> pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W,
+                                const Viscosity& viscosity,
+                                const models::MonaghanTensileCorrection& tensile, bool withTensile,
+                                const PairGeometry<Dim>& g, const Eigen::Matrix<double, Dim, 1>& va,
+                                double rhoa, double pa, double Ra, std::size_t b) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
+    const auto& set = in.set;
+    const double mb = set.mass[b];
     const double tension = withTensile ? tensile.pairTerm(Ra, in.tensileR[b], W.W(g.r)) : 0.0;
     const Vec vab = va - in.viscousVelocity[b];
-    return pairTerms(in, viscosity, g.rab, g.r2, g.gradW, vab, rhoa, pa, tension, b);
+    return {in.pressureGradient.pair(mb, pa, in.pOverRho2[b], tension, g.gradW),
+            viscosity.pair(mb, rhoa, set.density[b], g.rab, g.r2, vab, g.gradW),
+            std::abs(vab.dot(g.rab)) / (g.r2 + in.eta2)};
 }
 
 /// The same for fluid particle a at xa: what computeAcceleration sums over b, and what the
 /// forces function object sums over a wall's particles.
 template <int Dim, class Kernel, class Viscosity>
-PairTerms<Eigen::Matrix<double, Dim, 1>>
+PairTerms<Dim>
 pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& viscosity,
           const models::MonaghanTensileCorrection& tensile, bool withTensile,
           const Eigen::Matrix<double, Dim, 1>& xa, const Eigen::Matrix<double, Dim, 1>& va,
@@ -110,76 +100,10 @@ pairTerms(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& v
                      pairGeometry(in.search, W, xa, in.set.position[b]), va, rhoa, pa, Ra, b);
 }
 
-/// computeAcceleration's loop with a particle's neighbours in vector lanes (#pragma omp simd,
-/// particles/PairLanes.hpp): the pair's body on plain numbers, the sums (the acceleration, the
-/// shift's, the largest viscous rate) as reductions, which the lanes add in a fixed order, so the
-/// result does not depend on the number of threads. For the loop without the tensile term or an
-/// implicit viscous step, the usual case.
-template <int Dim, class Kernel, class Viscosity, class Shifting>
-double accelerationInLanes(const AccelerationInputs<Dim>& in, const Kernel& W,
-                           const Viscosity& viscosity, const Shifting& shifting,
-                           models::ShiftScratch<Dim>& shiftScratch,
-                           const Eigen::Matrix<double, Dim, 1>& gravity,
-                           std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
-    using Vec = Eigen::Matrix<double, Dim, 1>;
-    using Lane = particles::LaneVector<Dim>;
-    constexpr int shiftSums = Shifting::template sumCount<Dim>;
-    constexpr int shiftSlots = shiftSums > 0 ? shiftSums : 1; // no array of length 0
-    const auto& set = in.set;
-    const auto n = static_cast<std::ptrdiff_t>(set.size());
-    const particles::PairLanes<Dim> positions(set.position, in.search);
-    const double* const v = in.viscousVelocity.data()->data(); // Dim doubles each
-    double maxRate = 0.0;
-    particles::withPeriodicity(in.search, [&](auto periodic) {
-#pragma omp parallel for schedule(static) reduction(max : maxRate)
-        for (std::ptrdiff_t a = 0; a < n; ++a) {
-            if (set.kindOf(a) != particles::Kind::fluid) {
-                acceleration[a] = Vec::Zero();
-                continue;
-            }
-            const auto xa = positions.at(a);
-            const Lane va = particles::laneVector<Dim>(set.velocity.data()->data(), a);
-            const double rhoa = set.density[a];
-            const double pa = in.pOverRho2[a];
-            const auto list = in.search.neighbours(a);
-            const auto* const neighbour = list.data();
-            const auto count = static_cast<std::ptrdiff_t>(list.size());
-            double acc[Dim] = {};
-            double sums[shiftSlots] = {};
-            double rate = 0.0;
-#pragma omp simd reduction(+ : acc[:Dim], sums[:shiftSlots]) reduction(max : rate)
-            for (std::ptrdiff_t j = 0; j < count; ++j) {
-                const std::size_t b = neighbour[j];
-                Lane rab;
-                const double r2 =
-                    positions.template separation<decltype(periodic)::value>(xa, b, rab);
-                const double r = std::sqrt(r2);
-                const Lane gradW = W.F(r) * rab;
-                const auto t = pairTerms(in, viscosity, rab, r2, gradW,
-                                         va - particles::laneVector<Dim>(v, b), rhoa, pa, 0.0, b);
-                for (int k = 0; k < Dim; ++k) {
-                    acc[k] += t.pressure[k];
-                    acc[k] += t.viscous[k];
-                }
-                rate = std::max(rate, t.rate);
-                shifting.addPair(sums, W, rab, r, gradW, shiftScratch, b);
-            }
-            for (int k = 0; k < Dim; ++k) {
-                acceleration[a][k] = gravity[k] + acc[k];
-            }
-            maxRate = std::max(maxRate, rate);
-            shifting.template finish<Dim>(sums, static_cast<std::size_t>(a), shiftScratch);
-        }
-    });
-    return maxRate;
-}
-
 /// dv_a/dt of every fluid particle, and with them, at these positions and densities, the
 /// particle-shifting model's sums (its finish() per particle; models::NoShifting's are empty)
 /// and the rows of an implicit viscous step (solvers::ImplicitRows; NoImplicitRows: none), so
 /// that neither the shift nor the viscous solve after the kick needs a pair loop of its own.
-/// Without the tensile term or implicit rows the neighbours run in vector lanes
-/// (accelerationInLanes); with them, one at a time.
 template <int Dim, class Kernel, class Viscosity, class Shifting, class ImplicitRows>
 double
 computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W, const Viscosity& viscosity,
@@ -188,15 +112,9 @@ computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W, const Vi
                     const Eigen::Matrix<double, Dim, 1>& gravity,
                     std::vector<Eigen::Matrix<double, Dim, 1>>& acceleration) {
     using Vec = Eigen::Matrix<double, Dim, 1>;
-    const bool withTensile = tensile.enabled();
-    if constexpr (std::is_same_v<ImplicitRows, solvers::NoImplicitRows>) {
-        if (!withTensile) {
-            return accelerationInLanes(in, W, viscosity, shifting, shiftScratch, gravity,
-                                       acceleration);
-        }
-    }
     const auto& set = in.set;
     const auto n = static_cast<std::ptrdiff_t>(set.size());
+    const bool withTensile = tensile.enabled();
     double maxRate = 0.0;
 #pragma omp parallel for schedule(static) reduction(max : maxRate)
     for (std::ptrdiff_t a = 0; a < n; ++a) {
@@ -210,7 +128,7 @@ computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W, const Vi
         const double pa = in.pOverRho2[a];
         const double Ra = in.tensileOf(a);
         Vec acc = gravity;
-        typename Shifting::template Sums<Dim> shiftSums{};
+        typename Shifting::template Sums<Dim> shiftSums;
         auto row = implicitRows.begin(static_cast<std::size_t>(a));
         for (const auto b : in.search.neighbours(a)) {
             const auto nb = static_cast<std::size_t>(b);
@@ -220,11 +138,11 @@ computeAcceleration(const AccelerationInputs<Dim>& in, const Kernel& W, const Vi
             acc += t.pressure;
             acc += t.viscous;
             maxRate = std::max(maxRate, t.rate);
-            shifting.addPair(shiftSums.data(), W, g.rab, g.r, g.gradW, shiftScratch, nb);
+            shifting.addPair(shiftSums, W, g.rab, g.r, g.gradW, shiftScratch, nb);
             implicitRows.addPair(row, rhoa, g.rab, g.r2, g.F, nb);
         }
         acceleration[a] = acc;
-        shifting.template finish<Dim>(shiftSums.data(), static_cast<std::size_t>(a), shiftScratch);
+        shifting.finish(shiftSums, static_cast<std::size_t>(a), shiftScratch);
         implicitRows.finish(row, static_cast<std::size_t>(a));
     }
     return maxRate;
