@@ -3,7 +3,9 @@
 // solver (BenchScene.hpp).
 //
 //   build/native/bin/iisphDamBreak3D [n] [steps] [kernel] [verbose] [skin] [maxDensityError]
-//                    (defaults: 30 20 both quiet, the solver's skin, 0.1 %; the last in percent)
+//                    [chebyshev]
+//                    (defaults: 30 20 both quiet, the solver's skin, 0.1 % (in percent), 0: the
+//                    plain sweeps)
 //
 // steps may be a simulated time instead, "0.1s": the solver steps until it has simulated that
 // long (bench/compareSplishSplash compares the same stretch of flow with SPlisHSPlasH's IISPH).
@@ -35,7 +37,7 @@ namespace {
 
 template <class Kernel>
 void run(const char* label, int n, int maxSteps, double endTime, const std::string& kernel,
-         double hOverDx, bool verbose, double skin, double maxDensityError) {
+         double hOverDx, bool verbose, double skin, double maxDensityError, double chebyshev) {
     const auto t0 = Clock::now();
     auto data = bench::damBreakScene(n, kernel, hOverDx);
     if (skin >= 0.0) {
@@ -43,6 +45,7 @@ void run(const char* label, int n, int maxSteps, double endTime, const std::stri
     }
     data.sph.solver = "iisph";
     data.sph.pressureSolver.maxDensityError = maxDensityError;
+    data.sph.pressureSolver.chebyshev = chebyshev;
     data.sph.time.fixedDeltaT.reset();
     data.sph.time.maxDeltaT = 0.005;
     data.sph.time.courantNumber = 0.3;
@@ -122,16 +125,17 @@ int main(int argc, char** argv) {
     const bool verbose = argc > 4 && std::string(argv[4]) == "verbose";
     const double skin = argc > 5 ? std::atof(argv[5]) : -1.0; // < 0: the solver's default
     const double maxDensityError = argc > 6 ? 0.01 * std::atof(argv[6]) : 0.001;
+    const double chebyshev = argc > 7 ? std::atof(argv[7]) : 0.0; // pressureSolver.chebyshev
     if (!bench::knownSetting("iisphDamBreak3D", which)) {
         return 1;
     }
     if (which == "both" || which == "likeForLike") {
         run<kernels::CubicSpline<3>>("like-for-like", n, steps, endTime, "cubicSpline", 1.0,
-                                     verbose, skin, maxDensityError);
+                                     verbose, skin, maxDensityError, chebyshev);
     }
     if (which == "both" || which == "default") {
         run<kernels::WendlandC2<3>>("default", n, steps, endTime, "wendlandC2", 1.39, verbose, skin,
-                                    maxDensityError);
+                                    maxDensityError, chebyshev);
     }
     return 0;
 }

@@ -134,7 +134,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
 
     const auto ps = dict.subDictOrEmpty("pressureSolver");
     ps.warnUnknownKeys({"relaxation", "maxDensityError", "minIterations", "maxIterations",
-                        "freeSurface", "relativeTolerance", "warmStart"});
+                        "freeSurface", "relativeTolerance", "warmStart", "chebyshev"});
     auto& p = s.pressureSolver;
     // A number, or auto (the default: the solver chooses, doc/case-format.md).
     const auto numberOrAuto = [&](const std::string& key, core::Constraint<double> constraint) {
@@ -160,6 +160,9 @@ SphDict readSphDict(const std::filesystem::path& file) {
     p.maxIterations = ps.getOr<int>("maxIterations", p.maxIterations, core::positive<int>());
     p.freeSurface = ps.getOr<bool>("freeSurface", p.freeSurface);
     p.warmStart = ps.getOr<double>("warmStart", p.warmStart, core::inClosedRange(0.0, 1.0));
+    p.chebyshev = ps.getOr<double>(
+        "chebyshev", p.chebyshev,
+        {[](const double& v) { return v >= 0.0 && v < 1.0; }, "a number in [0, 1)"});
     p.relativeTolerance =
         ps.getOr<double>("relativeTolerance", p.relativeTolerance, core::inOpenRange(0.0, 1.0));
     if (p.minIterations > p.maxIterations) {

@@ -78,6 +78,7 @@ struct SphDict {
         bool freeSurface = true;         ///< false: a fully periodic domain (iisph/projectPressure)
         double relativeTolerance = 1e-4; ///< freeSurface false: GMRES's residual over the source
         double warmStart = 0.5;          ///< first iterate / last step's pressure (pressureSolve)
+        double chebyshev = 0.0;          ///< rho of the Chebyshev semi-iteration; 0: plain sweeps
     } pressureSolver;
 
     /// The model's own keys it reads itself (models/corrections/ParticleShifting.hpp).

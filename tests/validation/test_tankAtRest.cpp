@@ -36,6 +36,10 @@
 #include <map>
 #include <random>
 #include <sstream>
+#include <string>
+#include <tuple>
+#include <utility>
+#include <vector>
 
 using namespace sluice;
 
@@ -181,19 +185,32 @@ std::map<std::string, std::string> tankFiles(const std::string& solverName, bool
     return files;
 }
 
-/// The tank at rest with WCSPH, started from the hydrostatic state.
-template <int Dim>
-Rest wcsphTankAtRest(bool surfaceWalls = false) {
+/// The tank at rest with the solver Solver of name solverName, started from the hydrostatic
+/// state, with the given keys of system/sphDict set (for IISPH, also the mean sweeps a step).
+template <int Dim, class Solver>
+Rest tankAtRest(const std::string& solverName, bool surfaceWalls = false,
+                const std::vector<std::pair<std::string, std::string>>& sphDict = {},
+                double* sweepsPerStep = nullptr) {
     const double H = Dim == 2 ? 0.4 : 0.3, dx = Dim == 2 ? 0.01 : 0.01875, g = 9.81;
-    validation::ValidationCase c("tankAtRest_wcsph" + std::to_string(Dim) +
-                                     (surfaceWalls ? "_surface" : ""),
-                                 tankFiles<Dim>("wcsph", true, surfaceWalls));
+    std::string name =
+        "tankAtRest_" + solverName + std::to_string(Dim) + (surfaceWalls ? "_surface" : "");
+    for (const auto& [key, value] : sphDict) {
+        name += "_" + key.substr(key.rfind('.') + 1) + value;
+    }
+    validation::ValidationCase c(name, tankFiles<Dim>(solverName, true, surfaceWalls));
+    for (const auto& [key, value] : sphDict) {
+        c.set("system/sphDict", key, value);
+    }
     c.generate<Dim>();
     std::stringstream log;
-    wcsph::WcsphSolver<Dim, kernels::WendlandC2<Dim>> solver(c.load<Dim>("wcsph"), log);
+    Solver solver(c.load<Dim>(solverName), log);
     const auto* set = &solver.particles();
-    double maxSpeed = 0.0, pressureSum = 0.0, weightSum = 0.0;
+    double maxSpeed = 0.0, pressureSum = 0.0, weightSum = 0.0, sweeps = 0.0, steps = 0.0;
     const int rc = validation::run(solver, 1.0, 0.1, log, [&](double t, bool) {
+        if constexpr (requires { solver.lastSolve().iterations; }) {
+            sweeps += solver.lastSolve().iterations;
+            steps += 1.0;
+        }
         if (t < 0.5 - 1e-9) {
             return;
         }
@@ -220,7 +237,16 @@ Rest wcsphTankAtRest(bool surfaceWalls = false) {
         weightSum += g * (mass - 0.5 * rowMass) / (rowCount * std::pow(dx, Dim - 1));
     });
     EXPECT_EQ(rc, 0) << log.str();
+    if (sweepsPerStep != nullptr) {
+        *sweepsPerStep = sweeps / steps;
+    }
     return {maxSpeed, pressureSum / weightSum - 1.0, std::sqrt(g * H)};
+}
+
+template <int Dim>
+Rest wcsphTankAtRest(bool surfaceWalls = false) {
+    return tankAtRest<Dim, wcsph::WcsphSolver<Dim, kernels::WendlandC2<Dim>>>("wcsph",
+                                                                              surfaceWalls);
 }
 
 /// The mean density of the fluid particles with full support (see above), and how many.
@@ -285,6 +311,42 @@ TEST(TankAtRest, WcsphWithTheDefaults) {
         EXPECT_LT(r.maxSpeed, 0.01 * r.speedScale) << dim;
         EXPECT_LT(std::abs(r.bottomError), 0.005) << dim;
     }
+}
+
+// IISPH in the 2D tank, solved to a mean density error of 1e-4 instead of the default 1e-3.
+// From half the last pressure (warmStart 0.5) a solve stopped at 1e-3 leaves a pressure error
+// that varies slowly in space, which the density error cannot see (iisph/pressureSolve.hpp): the
+// tank moves at 0.196 m/s (doc/validation.md). Solved to 1e-4 it stays at rest, with plain
+// sweeps and with the Chebyshev step (chebyshev 0.97), which needs a third of their sweeps.
+TEST(TankAtRest, IisphSolvedToOneInTenThousandWithAndWithoutChebyshevSteps) {
+    using Solver = iisph::IisphSolver<2, kernels::WendlandC2<2>>;
+    double plainSweeps = 0.0, chebyshevSweeps = 0.0;
+    const auto plain = tankAtRest<2, Solver>(
+        "iisph", false, {{"pressureSolver.maxDensityError", "1.0e-4"}}, &plainSweeps);
+    const auto chebyshev = tankAtRest<2, Solver>(
+        "iisph", false,
+        {{"pressureSolver.maxDensityError", "1.0e-4"}, {"pressureSolver.chebyshev", "0.97"}},
+        &chebyshevSweeps);
+    for (const auto& [name, r, sweeps] :
+         {std::tuple{"plain sweeps", plain, plainSweeps},
+          std::tuple{"chebyshev 0.97", chebyshev, chebyshevSweeps}}) {
+        std::printf("IISPH 2D, maxDensityError 1e-4, %s: max speed %.4f m/s (%.2f %% of "
+                    "sqrt(gH)), bottom pressure %+.3f %% of the weight, %.1f sweeps a step\n",
+                    name, r.maxSpeed, 100 * r.maxSpeed / r.speedScale, 100 * r.bottomError, sweeps);
+        EXPECT_LT(r.maxSpeed, 0.01 * r.speedScale) << name;
+        EXPECT_LT(std::abs(r.bottomError), 0.005) << name;
+    }
+    validation::recordFigure("tankAtRest", "iisph.2D.tight.speedPercent",
+                             100 * plain.maxSpeed / plain.speedScale);
+    validation::recordFigure("tankAtRest", "iisph.2D.chebyshev.speedPercent",
+                             100 * chebyshev.maxSpeed / chebyshev.speedScale);
+    validation::recordFigure("tankAtRest", "iisph.2D.tight.bottomErrorPercent",
+                             100 * plain.bottomError);
+    validation::recordFigure("tankAtRest", "iisph.2D.chebyshev.bottomErrorPercent",
+                             100 * chebyshev.bottomError);
+    validation::recordFigure("tankAtRest", "iisph.2D.tight.sweeps", plainSweeps);
+    validation::recordFigure("tankAtRest", "iisph.2D.chebyshev.sweeps", chebyshevSweeps);
+    EXPECT_LT(chebyshevSweeps, 0.4 * plainSweeps);
 }
 
 // Issue 17: the 3D tank's walls from a closed box surface (an STL file, 4 layers outside it)

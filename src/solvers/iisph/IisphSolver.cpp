@@ -187,9 +187,12 @@ void IisphSolver<Dim, Kernel>::setUpPressureSolve(const io::SphDict& sph, std::o
             << core::formatNumber(jacobiBound_)
             << " (doc/theory.md §10.3); the solver halves it when a solve diverges\n";
     }
-    pressureSettings_ = {relaxation, sph.pressureSolver.maxDensityError,
-                         sph.pressureSolver.minIterations, sph.pressureSolver.maxIterations,
-                         sph.pressureSolver.warmStart};
+    pressureSettings_ = {relaxation,
+                         sph.pressureSolver.maxDensityError,
+                         sph.pressureSolver.minIterations,
+                         sph.pressureSolver.maxIterations,
+                         sph.pressureSolver.warmStart,
+                         sph.pressureSolver.chebyshev};
     if (!sph.pressureSolver.freeSurface) {
         const bool periodic =
             domain_ && std::all_of(domain_->periodic.begin(), domain_->periodic.end(),
@@ -264,6 +267,9 @@ void IisphSolver<Dim, Kernel>::writeBanner(std::ostream& log,
                            : " (auto: the sweep converges on the lattice below " +
                                  core::formatNumber(jacobiBound_) + ")") +
                       ", warm start " + core::formatNumber(pressureSettings_.warmStart) +
+                      (pressureSettings_.chebyshev > 0.0
+                           ? ", Chebyshev rho " + core::formatNumber(pressureSettings_.chebyshev)
+                           : std::string()) +
                       ", maxDensityError " + core::formatNumber(pressureSettings_.maxDensityError) +
                       ", iterations " + std::to_string(pressureSettings_.minIterations) + " to " +
                       std::to_string(pressureSettings_.maxIterations) + "\n")

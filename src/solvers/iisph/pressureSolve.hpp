@@ -46,6 +46,21 @@
 // the error grows to twice the smallest of the solve, omega is halved for the rest of it, and
 // the solver starts the next solves from the reduced value (it says so in its log).
 //
+// chebyshev (default 0, off): the Chebyshev semi-iteration (Golub & Varga 1961; for position-
+// based dynamics Wang 2015) over the sweep J: p^{l+1} = p^{l-1} + w_l (J(p^l) - p^{l-1}), with
+// the weights of ChebyshevWeights below for error modes whose factors lie in [-rho, rho]. It
+// takes the slowly converging modes (factors near 1) down faster than the plain sweep: in the 2D
+// tank at rest solved to 1e-4 (TankAtRest.IisphSolvedToOneInTenThousand...) 10.7 sweeps a step
+// instead of 39.7 for the same rest (0.0073 m/s), in tutorials/iisph/damBreak2D to 0.2 s 8.6
+// instead of 27.6. Its first weights are near 2 (1.89 at rho 0.97), so a solve that stops after
+// a few sweeps ends on an overshoot: with the default 1e-3 the dam break's column was 8.6 %
+// off Martin & Moyce at a/dx 25 (2.5 % without), and the 3D tank at 1e-4 (4.6 sweeps) moved at
+// 0.053 m/s against 0.024 (doc/validation.md). It is for tight targets, where a solve takes
+// many sweeps. A solve with it ends on p^l, whose error met the target, not on the
+// extrapolated p^{l+1}. Growth of the error first drops the step's memory (plain sweeps again),
+// and halves omega only if it grows in plain sweeps too. The sweep updates p in place: a row
+// reads its own pressure and the accelerations formed before the sweep, nothing else.
+//
 // The first solve of a run from the case's initial state (not a restart) stops at a tenth of
 // maxDensityError (initialSolveTolerance). Its first iterate is the case's initial pressure,
 // which is far from the step's where the case releases the fluid, yet leaves a density error
@@ -60,6 +75,7 @@
 //     minIterations: 2
 //     maxIterations: 100
 //     warmStart: 0.5
+//     chebyshev: 0                # e.g. 0.97 with maxDensityError 1.0e-4
 
 #include "core/Parallel.hpp"
 #include "solvers/iisph/IisphFields.hpp"
@@ -80,6 +96,30 @@ struct PressureSolveSettings {
     int minIterations = 2;
     int maxIterations = 100;
     double warmStart = 1.0; ///< the first iterate is warmStart times the last step's pressure
+    double chebyshev = 0.0; ///< rho of the Chebyshev semi-iteration; 0: the plain sweep
+};
+
+/// The weights w_l of the Chebyshev semi-iteration p^{l+1} = p^{l-1} + w_l (J(p^l) - p^{l-1})
+/// over a sweep J whose error modes are multiplied by factors in [-rho, rho] (Golub & Varga
+/// 1961): w_0 = 1, w_1 = 2 / (2 - rho^2), w_l = 4 / (4 - rho^2 w_{l-1}). With rho = 0 every
+/// weight is 1: the plain sweep.
+class ChebyshevWeights {
+public:
+    explicit ChebyshevWeights(double rho)
+        : rho2_(rho * rho) {}
+    double next() {
+        w_ = count_ == 0 ? 1.0 : (count_ == 1 ? 2.0 / (2.0 - rho2_) : 4.0 / (4.0 - rho2_ * w_));
+        ++count_;
+        return w_;
+    }
+    void restart() { count_ = 0; }
+    /// whether the last weight was not 1 (rho > 0 and at least two weights since the start)
+    bool accelerating() const { return rho2_ > 0.0 && count_ >= 2; }
+
+private:
+    double rho2_;
+    double w_ = 1.0;
+    int count_ = 0;
 };
 
 struct PressureSolveResult {
@@ -104,8 +144,13 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
     for (std::ptrdiff_t i = 0; i < n; ++i) {
         p[i] = set.kindOf(i) == particles::Kind::fluid ? warmStart * p[i] : 0.0;
     }
+    // The iterate before p^l, for the Chebyshev step (nextPressure holds it: the sweep updates p
+    // in place, since each row reads only its own pressure and the accelerations formed before).
+    auto& before = f.nextPressure;
+    std::copy(p.begin(), p.end(), before.begin());
     PressureSolveResult result;
     double omega = s.relaxation;
+    ChebyshevWeights chebyshev(s.chebyshev);
     double smallestError = 0.0;
     for (int l = 0; l < s.maxIterations; ++l) {
         extrapolateWallPressure(set, search, k, walls, p);
@@ -116,6 +161,7 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
         // in a parallel run over the owned particles, then over the ranks in their order).
         const auto rows = std::min(
             n, static_cast<std::ptrdiff_t>(std::min(ranks.owned, static_cast<std::size_t>(n))));
+        const double w = chebyshev.next();
         const double errorSum = ranks.total(core::orderedSum(rows, [&](std::ptrdiff_t i) {
             if (set.kindOf(i) != particles::Kind::fluid) {
                 return 0.0;
@@ -132,26 +178,39 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
             const double aii = f.aii[i];
             const double residual = rho0 - f.advectedDensity[i] - Ap;
             // a_ii < 0 wherever a particle has neighbours; an isolated one takes no pressure.
-            f.nextPressure[i] = aii < 0.0 ? std::max(0.0, p[i] + omega / aii * residual) : 0.0;
+            const double jacobi = aii < 0.0 ? std::max(0.0, p[i] + omega / aii * residual) : 0.0;
             const double estimatedDensity = f.advectedDensity[i] + Ap; // what p^l gives
-            return p[i] > 0.0 || estimatedDensity > rho0 ? std::abs(estimatedDensity - rho0) : 0.0;
+            const double error =
+                p[i] > 0.0 || estimatedDensity > rho0 ? std::abs(estimatedDensity - rho0) : 0.0;
+            const double next =
+                w == 1.0 ? jacobi : std::max(0.0, before[i] + w * (jacobi - before[i]));
+            before[i] = p[i];
+            p[i] = next;
+            return error;
         }));
-#pragma omp parallel for schedule(static)
-        for (std::ptrdiff_t i = 0; i < n; ++i) {
-            if (set.kindOf(i) == particles::Kind::fluid) {
-                p[i] = f.nextPressure[i];
-            }
-        }
         ranks.refresh(p); // the walls' extrapolation reads the ghost fluid's new pressure
         result.iterations = l + 1;
         result.densityError = errorSum / (static_cast<double>(fluidCount) * rho0);
         // Divergence guard: an error grown to twice the smallest of this solve halves omega.
         smallestError = l == 0 ? result.densityError : std::min(smallestError, result.densityError);
-        if (result.densityError > 2.0 * smallestError && omega > 0.05) {
-            omega *= 0.5;
+        // With the Chebyshev step the error may grow for a few sweeps and still converge: growth
+        // first drops the step's memory (plain sweeps from here), and halves omega only when it
+        // grows in the plain sweeps too.
+        if (result.densityError > 2.0 * smallestError) {
+            if (chebyshev.accelerating()) {
+                chebyshev.restart();
+            } else if (omega > 0.05) {
+                omega *= 0.5;
+            }
             smallestError = result.densityError;
         }
         if (result.iterations >= s.minIterations && result.densityError <= s.maxDensityError) {
+            if (s.chebyshev > 0.0) {
+                // The Chebyshev step's p^{l+1} is an extrapolation whose error is not known yet:
+                // the solve ends with p^l, the iterate that met the target.
+                std::swap(p, before);
+                ranks.refresh(p);
+            }
             break;
         }
     }
