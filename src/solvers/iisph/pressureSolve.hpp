@@ -53,10 +53,9 @@
 // tank at rest solved to 1e-4 (TankAtRest.IisphSolvedToOneInTenThousand...) 10.7 sweeps a step
 // instead of 39.7 for the same rest (0.0073 m/s), in tutorials/iisph/damBreak2D to 0.2 s 8.6
 // instead of 27.6. Its first weights are near 2 (1.89 at rho 0.97), so a solve that stops after
-// a few sweeps ends on an overshoot: with the default 1e-3 the dam break's column was 8.6 %
-// off Martin & Moyce at a/dx 25 (2.5 % without), and the 3D tank at 1e-4 (4.6 sweeps) moved at
-// 0.053 m/s against 0.024 (doc/validation.md). It is for tight targets, where a solve takes
-// many sweeps. A solve with it ends on p^l, whose error met the target, not on the
+// a few sweeps ends on an overshoot: with the default 1e-3 the 2D tank moved at 0.77 m/s
+// (0.196 without), and the 3D tank at 1e-4 (4.6 sweeps) at 0.053 m/s against 0.024
+// (doc/validation.md). It is for tight targets, where a solve takes many sweeps. A solve with it ends on p^l, whose error met the target, not on the
 // extrapolated p^{l+1}. Growth of the error first drops the step's memory (plain sweeps again),
 // and halves omega only if it grows in plain sweeps too. The sweep updates p in place: a row
 // reads its own pressure and the accelerations formed before the sweep, nothing else.
