@@ -317,7 +317,8 @@ TEST(TankAtRest, WcsphWithTheDefaults) {
 // From half the last pressure (warmStart 0.5) a solve stopped at 1e-3 leaves a pressure error
 // that varies slowly in space, which the density error cannot see (iisph/pressureSolve.hpp): the
 // tank moves at 0.196 m/s (doc/validation.md). Solved to 1e-4 it stays at rest, with plain
-// sweeps and with the Chebyshev step (chebyshev 0.97), which needs a third of their sweeps.
+// sweeps and with the Chebyshev step (chebyshev 0.97), which needs about a quarter of their
+// sweeps (the bound: less than 0.4).
 TEST(TankAtRest, IisphSolvedToOneInTenThousandWithAndWithoutChebyshevSteps) {
     using Solver = iisph::IisphSolver<2, kernels::WendlandC2<2>>;
     double plainSweeps = 0.0, chebyshevSweeps = 0.0;

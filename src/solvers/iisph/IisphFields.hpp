@@ -23,7 +23,7 @@ struct IisphFields {
     std::vector<double> advectedDensity;      ///< rho*, the density v* alone gives [kg/m^3]
     std::vector<double> aii;                  ///< diagonal of the pressure system [kg/(Pa m^3)]
     std::vector<Vec> pressureAcceleration;    ///< a^p of the current pressures [m/s^2]
-    std::vector<double> nextPressure;         ///< p^{l+1} [Pa]
+    std::vector<double> nextPressure;         ///< the iterate p^{l-1} of the solve's sweeps [Pa]
     std::vector<double> pressureOverDensity2; ///< p / rho^2 of pressureAcceleration [m^5/(kg s^2)]
     models::SymmetricPressureGradient pressureGradient; ///< Eq. 3-13 with its lattice scale
 

@@ -51,14 +51,15 @@
 // the weights of ChebyshevWeights below for error modes whose factors lie in [-rho, rho]. It
 // takes the slowly converging modes (factors near 1) down faster than the plain sweep: in the 2D
 // tank at rest solved to 1e-4 (TankAtRest.IisphSolvedToOneInTenThousand...) 10.7 sweeps a step
-// instead of 39.7 for the same rest (0.0073 m/s), in tutorials/iisph/damBreak2D to 0.2 s 8.6
-// instead of 27.6. Its first weights are near 2 (1.89 at rho 0.97), so a solve that stops after
-// a few sweeps ends on an overshoot: with the default 1e-3 the 2D tank moved at 0.77 m/s
-// (0.196 without), and the 3D tank at 1e-4 (4.6 sweeps) at 0.053 m/s against 0.024
-// (doc/validation.md). It is for tight targets, where a solve takes many sweeps. A solve with it ends on p^l, whose error met the target, not on the
-// extrapolated p^{l+1}. Growth of the error first drops the step's memory (plain sweeps again),
-// and halves omega only if it grows in plain sweeps too. The sweep updates p in place: a row
-// reads its own pressure and the accelerations formed before the sweep, nothing else.
+// instead of 39.7 for the same rest (0.0073 against 0.0074 m/s), in tutorials/iisph/damBreak2D to
+// 0.2 s 8.6 instead of 27.6. Where a solve takes only a few sweeps it makes results worse (the
+// cause is not measured): with the default 1e-3 the 2D tank moved at 0.77 m/s (0.196 without), and
+// the 3D tank at 1e-4 (4.6 sweeps) at 0.053 m/s against 0.024 (doc/validation.md). It is for tight
+// targets, where a solve takes many sweeps. A solve with it ends on p^l, the last iterate whose
+// error it measured, not on the extrapolated p^{l+1}. The divergence guard below restarts the
+// weights where a Chebyshev step made the iterate whose error grew. The sweep updates p in
+// place: a row reads its own pressure and the accelerations formed before the sweep, nothing
+// else.
 //
 // The first solve of a run from the case's initial state (not a restart) stops at a tenth of
 // maxDensityError (initialSolveTolerance). Its first iterate is the case's initial pressure,
@@ -111,9 +112,7 @@ public:
         ++count_;
         return w_;
     }
-    void restart() { count_ = 0; }
-    /// whether the last weight was not 1 (rho > 0 and at least two weights since the start)
-    bool accelerating() const { return rho2_ > 0.0 && count_ >= 2; }
+    void restart() { count_ = 0; } ///< the next weight is w_0 = 1 again
 
 private:
     double rho2_;
@@ -150,6 +149,7 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
     PressureSolveResult result;
     double omega = s.relaxation;
     ChebyshevWeights chebyshev(s.chebyshev);
+    double madeBy = 1.0; // the weight that made p^l (1: the warm start or a plain sweep)
     double smallestError = 0.0;
     for (int l = 0; l < s.maxIterations; ++l) {
         extrapolateWallPressure(set, search, k, walls, p);
@@ -190,28 +190,30 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
         ranks.refresh(p); // the walls' extrapolation reads the ghost fluid's new pressure
         result.iterations = l + 1;
         result.densityError = errorSum / (static_cast<double>(fluidCount) * rho0);
-        // Divergence guard: an error grown to twice the smallest of this solve halves omega.
+        // Divergence guard: an error (of p^l) grown to twice the smallest of this solve halves
+        // omega. With the Chebyshev step the error may grow for a few sweeps and still converge:
+        // where a Chebyshev step made p^l, growth restarts the weights (the next sweep plain,
+        // then the steps again); omega is halved when a plain sweep made the iterate that grew.
         smallestError = l == 0 ? result.densityError : std::min(smallestError, result.densityError);
-        // With the Chebyshev step the error may grow for a few sweeps and still converge: growth
-        // first drops the step's memory (plain sweeps from here), and halves omega only when it
-        // grows in the plain sweeps too.
         if (result.densityError > 2.0 * smallestError) {
-            if (chebyshev.accelerating()) {
+            if (madeBy != 1.0) {
                 chebyshev.restart();
             } else if (omega > 0.05) {
                 omega *= 0.5;
             }
             smallestError = result.densityError;
         }
+        madeBy = w;
         if (result.iterations >= s.minIterations && result.densityError <= s.maxDensityError) {
-            if (s.chebyshev > 0.0) {
-                // The Chebyshev step's p^{l+1} is an extrapolation whose error is not known yet:
-                // the solve ends with p^l, the iterate that met the target.
-                std::swap(p, before);
-                ranks.refresh(p);
-            }
             break;
         }
+    }
+    if (s.chebyshev > 0.0) {
+        // The Chebyshev step's p^{l+1} is an extrapolation whose error is not known yet: the
+        // solve ends on p^l, the last iterate whose error it measured (the one that met the
+        // target where it converged).
+        std::swap(p, before);
+        ranks.refresh(p);
     }
     result.converged = result.densityError <= s.maxDensityError;
     result.relaxation = omega;
