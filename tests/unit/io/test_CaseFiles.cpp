@@ -124,6 +124,8 @@ TEST(SphDict, DefaultsAndChecks) {
          "among x, y"},
         {"dimensions: 2\ntime: {endTime: 1}\nviscosity: {minimumDistanceFactor: 1}\n", "in (0, 1)"},
         {"dimensions: 2\ntime: {endTime: 1, fixedDeltaT: -1}\n", "positive number or none"},
+        {"dimensions: 2\ntime: {endTime: 1}\npressureSolver: {chebyshev: 1}\n",
+         "key 'pressureSolver.chebyshev': expected a number in [0, 1), found '1'"},
     };
     for (std::size_t i = 0; i < bad.size(); ++i) {
         const auto file = writeFile("sphbad" + std::to_string(i), bad[i].first);
@@ -166,6 +168,7 @@ TEST(CaseDicts, AnnotatedDefaultsAreTheCodesDefaults) {
     EXPECT_EQ(annotated.pressureSolver.minIterations, defaults.pressureSolver.minIterations);
     EXPECT_EQ(annotated.pressureSolver.maxIterations, defaults.pressureSolver.maxIterations);
     EXPECT_EQ(annotated.pressureSolver.warmStart, defaults.pressureSolver.warmStart);
+    EXPECT_EQ(annotated.pressureSolver.chebyshev, defaults.pressureSolver.chebyshev);
     EXPECT_EQ(annotated.time.startFrom, defaults.time.startFrom);
     EXPECT_EQ(annotated.time.endTime, defaults.time.endTime);
     EXPECT_EQ(annotated.time.writeInterval, defaults.time.writeInterval);
