@@ -52,6 +52,11 @@ inline Constraint<double> inHalfOpenRange(double lo, double hi) {
     return {[lo, hi](const double& v) { return v > lo && v <= hi; },
             "a number in (" + formatNumber(lo) + ", " + formatNumber(hi) + "]"};
 }
+/// lo <= v < hi
+inline Constraint<double> inRightOpenRange(double lo, double hi) {
+    return {[lo, hi](const double& v) { return v >= lo && v < hi; },
+            "a number in [" + formatNumber(lo) + ", " + formatNumber(hi) + ")"};
+}
 /// lo <= v <= hi
 inline Constraint<double> inClosedRange(double lo, double hi) {
     return {[lo, hi](const double& v) { return v >= lo && v <= hi; },

@@ -160,9 +160,7 @@ SphDict readSphDict(const std::filesystem::path& file) {
     p.maxIterations = ps.getOr<int>("maxIterations", p.maxIterations, core::positive<int>());
     p.freeSurface = ps.getOr<bool>("freeSurface", p.freeSurface);
     p.warmStart = ps.getOr<double>("warmStart", p.warmStart, core::inClosedRange(0.0, 1.0));
-    p.chebyshev = ps.getOr<double>(
-        "chebyshev", p.chebyshev,
-        {[](const double& v) { return v >= 0.0 && v < 1.0; }, "a number in [0, 1)"});
+    p.chebyshev = ps.getOr<double>("chebyshev", p.chebyshev, core::inRightOpenRange(0.0, 1.0));
     p.relativeTolerance =
         ps.getOr<double>("relativeTolerance", p.relativeTolerance, core::inOpenRange(0.0, 1.0));
     if (p.minIterations > p.maxIterations) {

@@ -209,9 +209,9 @@ pressureSolve(particles::ParticleSet<Dim>& set, const particles::NeighbourSearch
         }
     }
     if (s.chebyshev > 0.0) {
-        // The Chebyshev step's p^{l+1} is an extrapolation whose error is not known yet: the
-        // solve ends on p^l, the last iterate whose error it measured (the one that met the
-        // target where it converged).
+        // p^{l+1} is an extrapolation (but for the one plain sweep after a restart) whose error
+        // is not known yet: the solve ends on p^l, the last iterate whose error it measured (the
+        // one that met the target where it converged).
         std::swap(p, before);
         ranks.refresh(p);
     }
